@@ -1,0 +1,25 @@
+# Third-party packages, found once for the whole tree. Trilinos' exported
+# targets reference MPI and the Scotch libraries, so MPI comes first.
+find_package(MPI REQUIRED COMPONENTS C CXX)
+
+find_package(Trilinos REQUIRED COMPONENTS Teuchos Tpetra Belos Ifpack2 Zoltan2)
+message(STATUS "Trilinos ${Trilinos_VERSION} at ${Trilinos_DIR}")
+# Trilinos 13.2 exports plain library names plus include dirs; wrap them in
+# one interface target so that packages link `Nami::trilinos` and nothing else.
+add_library(nami_trilinos INTERFACE)
+target_include_directories(nami_trilinos SYSTEM INTERFACE ${Trilinos_INCLUDE_DIRS} ${Trilinos_TPL_INCLUDE_DIRS})
+target_link_libraries(nami_trilinos INTERFACE ${Trilinos_LIBRARIES} ${Trilinos_TPL_LIBRARIES} MPI::MPI_CXX)
+
+find_path(METIS_INCLUDE_DIR metis.h REQUIRED)
+find_library(METIS_LIBRARY metis REQUIRED)
+add_library(nami_metis INTERFACE)
+target_include_directories(nami_metis SYSTEM INTERFACE ${METIS_INCLUDE_DIR})
+target_link_libraries(nami_metis INTERFACE ${METIS_LIBRARY})
+
+set(HDF5_PREFER_PARALLEL ON)
+find_package(HDF5 REQUIRED COMPONENTS C)
+if(NOT HDF5_IS_PARALLEL)
+  message(FATAL_ERROR "Nami needs a parallel (MPI) HDF5; on Debian install libhdf5-openmpi-dev")
+endif()
+
+find_package(Boost 1.74 REQUIRED)

@@ -1,0 +1,3 @@
+nami_add_package(core
+  SOURCES Kernel.cpp CellGrid.cpp ParticleSet.cpp
+  DEPENDS nami_trilinos)

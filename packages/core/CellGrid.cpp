@@ -1,0 +1,87 @@
+#include "core/CellGrid.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+namespace nami {
+
+template <int Dim>
+CellGrid<Dim>::CellGrid(const Point<Dim>& lower, const Point<Dim>& upper, double minCellSize)
+    : lower_(lower), upper_(upper), numCells_(1)
+{
+  if (!(minCellSize > 0.0)) throw std::invalid_argument("cell grid: cell size must be > 0");
+  for (int a = 0; a < Dim; ++a) {
+    const double length = upper[a] - lower[a];
+    if (!(length > 0.0))
+      throw std::invalid_argument("cell grid: upper corner must exceed lower corner on axis " + std::to_string(a));
+    const double cells = std::max(1.0, std::floor(length / minCellSize));
+    if (cells > 2.0e9) throw std::invalid_argument("cell grid: too many cells on axis " + std::to_string(a));
+    shape_[a] = static_cast<int>(cells);
+    width_[a] = length / shape_[a];
+    invWidth_[a] = 1.0 / width_[a];
+    numCells_ *= shape_[a];
+  }
+}
+
+template <int Dim>
+bool CellGrid<Dim>::contains(const Point<Dim>& x) const
+{
+  for (int a = 0; a < Dim; ++a)
+    if (!(x[a] >= lower_[a] && x[a] <= upper_[a])) return false;
+  return true;
+}
+
+template <int Dim>
+typename CellGrid<Dim>::Index CellGrid<Dim>::cellOf(const Point<Dim>& x) const
+{
+  Index c;
+  for (int a = 0; a < Dim; ++a) {
+    const int i = static_cast<int>((x[a] - lower_[a]) * invWidth_[a]);
+    c[a] = std::clamp(i, 0, shape_[a] - 1);
+  }
+  return c;
+}
+
+template <int Dim>
+CellId CellGrid<Dim>::idOf(const Index& c) const
+{
+  CellId id = 0;
+  for (int a = Dim - 1; a >= 0; --a) id = id * shape_[a] + c[a];
+  return id;
+}
+
+template <int Dim>
+typename CellGrid<Dim>::Index CellGrid<Dim>::indexOf(CellId id) const
+{
+  Index c;
+  for (int a = 0; a < Dim; ++a) {
+    c[a] = static_cast<int>(id % shape_[a]);
+    id /= shape_[a];
+  }
+  return c;
+}
+
+template <int Dim>
+Point<Dim> CellGrid<Dim>::centerOf(const Index& c) const
+{
+  Point<Dim> x;
+  for (int a = 0; a < Dim; ++a) x[a] = lower_[a] + (c[a] + 0.5) * width_[a];
+  return x;
+}
+
+template <int Dim>
+std::uint64_t CellGrid<Dim>::mortonKey(const Index& c) const
+{
+  constexpr int bits = 64 / Dim;
+  std::uint64_t key = 0;
+  for (int b = 0; b < bits; ++b)
+    for (int a = 0; a < Dim; ++a)
+      key |= ((static_cast<std::uint64_t>(c[a]) >> b) & 1u) << (b * Dim + a);
+  return key;
+}
+
+NAMI_INSTANTIATE_FOR_DIMENSIONS(CellGrid)
+
+}  // namespace nami

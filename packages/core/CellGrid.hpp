@@ -1,0 +1,71 @@
+#pragma once
+// The global background grid over the simulation domain. Cells are at least
+// the neighbour-search radius wide, so every neighbour of a particle lies in
+// the 3^Dim block of cells around its own. The same grid on every rank is what
+// the partitioner divides and what the ghost plan and neighbour search use.
+#include <array>
+#include <cstdint>
+
+#include "core/Dimension.hpp"
+
+namespace nami {
+
+using CellId = std::int64_t;
+
+template <int Dim>
+class CellGrid {
+ public:
+  using Index = std::array<int, Dim>;
+
+  /// Grid over the box [lower, upper] with cells of width >= minCellSize.
+  CellGrid(const Point<Dim>& lower, const Point<Dim>& upper, double minCellSize);
+
+  const Point<Dim>& lower() const { return lower_; }
+  const Point<Dim>& upper() const { return upper_; }
+  const Index& shape() const { return shape_; }
+  double cellWidth(int axis) const { return width_[axis]; }
+  CellId numCells() const { return numCells_; }
+
+  /// True when x lies in the closed domain box.
+  bool contains(const Point<Dim>& x) const;
+  /// Cell of a point inside the box (points on the upper faces go to the last cell).
+  Index cellOf(const Point<Dim>& x) const;
+  CellId idOf(const Index& c) const;
+  Index indexOf(CellId id) const;
+  Point<Dim> centerOf(const Index& c) const;
+  /// Z-order key of a cell: sorting by it keeps nearby cells nearby in memory.
+  std::uint64_t mortonKey(const Index& c) const;
+
+  /// Calls f(neighbour index) for each of the up to 3^Dim cells around c
+  /// (c itself included) that lie inside the grid.
+  template <class F>
+  void forEachNeighborCell(const Index& c, F&& f) const
+  {
+    Index n{};
+    forEachNeighborCellImpl<0>(c, n, f);
+  }
+
+ private:
+  template <int Axis, class F>
+  void forEachNeighborCellImpl(const Index& c, Index& n, F& f) const
+  {
+    if constexpr (Axis == Dim) {
+      f(static_cast<const Index&>(n));
+    } else {
+      for (int d = -1; d <= 1; ++d) {
+        n[Axis] = c[Axis] + d;
+        if (n[Axis] < 0 || n[Axis] >= shape_[Axis]) continue;
+        forEachNeighborCellImpl<Axis + 1>(c, n, f);
+      }
+    }
+  }
+
+  Point<Dim> lower_;
+  Point<Dim> upper_;
+  Point<Dim> width_;
+  Point<Dim> invWidth_;
+  Index shape_;
+  CellId numCells_;
+};
+
+}  // namespace nami

@@ -1,0 +1,57 @@
+#include "core/Kernel.hpp"
+
+#include <cmath>
+#include <stdexcept>
+
+#include "core/Dimension.hpp"
+
+namespace nami {
+
+namespace {
+// sigma_Dim for the shape functions in Kernel.hpp (support in units of h).
+double normalisation(KernelType type, int dim)
+{
+  const double pi = M_PI;
+  switch (type) {
+    case KernelType::CubicSpline: return dim == 2 ? 10.0 / (7.0 * pi) : 1.0 / pi;
+    case KernelType::WendlandC2: return dim == 2 ? 7.0 / (4.0 * pi) : 21.0 / (16.0 * pi);
+    case KernelType::QuinticSpline: return dim == 2 ? 7.0 / (478.0 * pi) : 1.0 / (120.0 * pi);
+  }
+  return 0.0;
+}
+
+double supportRatioOf(KernelType type) { return type == KernelType::QuinticSpline ? 3.0 : 2.0; }
+}  // namespace
+
+const std::vector<std::string>& kernelTypeNames()
+{
+  static const std::vector<std::string> names{"Cubic Spline", "Wendland C2", "Quintic Spline"};
+  return names;
+}
+
+KernelType kernelTypeFromName(const std::string& name)
+{
+  const auto& names = kernelTypeNames();
+  for (std::size_t i = 0; i < names.size(); ++i)
+    if (names[i] == name) return static_cast<KernelType>(i);
+  throw std::invalid_argument("unknown kernel \"" + name +
+                              "\"; accepted: \"Cubic Spline\", \"Wendland C2\", \"Quintic Spline\"");
+}
+
+const std::string& kernelTypeName(KernelType type) { return kernelTypeNames().at(static_cast<std::size_t>(type)); }
+
+template <int Dim>
+Kernel<Dim>::Kernel(KernelType type, double smoothingLength)
+    : type_(type),
+      h_(smoothingLength),
+      invH_(1.0 / smoothingLength),
+      sigma_(normalisation(type, Dim) / std::pow(smoothingLength, Dim)),
+      supportRatio_(supportRatioOf(type))
+{
+  if (!(smoothingLength > 0.0))
+    throw std::invalid_argument("kernel smoothing length must be > 0, got " + std::to_string(smoothingLength));
+}
+
+NAMI_INSTANTIATE_FOR_DIMENSIONS(Kernel)
+
+}  // namespace nami

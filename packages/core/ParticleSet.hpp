@@ -1,0 +1,107 @@
+#pragma once
+// The particles of one run, distributed over MPI ranks.
+//
+// Owned particles are a one-to-one Tpetra::Map of persistent particle IDs;
+// each field is a Tpetra::MultiVector on the overlap map (owned, then ghosts),
+// and the owned values are a view of its first rows, so a ghost refresh is one
+// reused Tpetra::Import into the same storage. Fields are registered by name
+// and allocated only when a component asks for one.
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <Teuchos_RCP.hpp>
+#include <Tpetra_Import_fwd.hpp>
+#include <Tpetra_Map_fwd.hpp>
+#include <Tpetra_MultiVector_fwd.hpp>
+
+#include "core/Dimension.hpp"
+#include "core/FieldView.hpp"
+#include "core/Redistribution.hpp"
+
+namespace Teuchos {
+template <class Ordinal>
+class Comm;
+}
+
+namespace nami {
+
+/// Names of the fields every component agrees on.
+namespace fields {
+inline const std::string position = "position";  // Dim components
+inline const std::string velocity = "velocity";  // Dim components
+inline const std::string density = "density";
+inline const std::string pressure = "pressure";
+inline const std::string mass = "mass";
+inline const std::string volume = "volume";
+inline const std::string kind = "kind";  // a ParticleKind, stored as a number
+}  // namespace fields
+
+enum class ParticleKind { Fluid = 0, Wall = 1, Dummy = 2 };
+
+template <int Dim>
+class ParticleSet {
+ public:
+  using Comm = Teuchos::Comm<int>;
+  using Map = Tpetra::Map<LocalIndex, GlobalId>;
+  using MultiVector = Tpetra::MultiVector<double, LocalIndex, GlobalId>;
+  using Import = Tpetra::Import<LocalIndex, GlobalId>;
+
+  /// A set owning the given IDs on this rank (one-to-one over comm), no ghosts,
+  /// with the position and kind fields allocated.
+  ParticleSet(Teuchos::RCP<const Comm> comm, const std::vector<GlobalId>& ownedIds);
+  ~ParticleSet();
+
+  const Teuchos::RCP<const Comm>& comm() const { return comm_; }
+  int numOwned() const { return numOwned_; }
+  int numGhosts() const { return numLocal_ - numOwned_; }
+  int numLocal() const { return numLocal_; }
+  GlobalId numGlobal() const;
+  /// Persistent ID of local particle i (owned or ghost).
+  GlobalId id(int i) const { return ids_[i]; }
+  const GlobalId* ids() const { return ids_; }
+
+  const Teuchos::RCP<const Map>& ownedMap() const { return ownedMap_; }
+  const Teuchos::RCP<const Map>& overlapMap() const { return overlapMap_; }
+  /// The Import owned -> overlap that refreshes ghosts (null when there are none).
+  const Teuchos::RCP<const Import>& haloImport() const { return halo_; }
+
+  /// Allocates a zero field with the given number of components; a no-op if
+  /// it exists with that many, an error if it exists with another count.
+  void addField(const std::string& name, int components = 1);
+  bool hasField(const std::string& name) const;
+  void removeField(const std::string& name);
+  std::vector<std::string> fieldNames() const;
+  /// Bytes held by all fields and maps on this rank.
+  std::size_t bytes() const;
+
+  FieldView field(const std::string& name);
+  ConstFieldView field(const std::string& name) const;
+  /// Tpetra views: owned rows only, or owned + ghost rows.
+  MultiVector& owned(const std::string& name);
+  MultiVector& local(const std::string& name);
+
+  /// Copies owned values of the named fields into the ghost rows.
+  void updateGhosts(const std::vector<std::string>& names);
+  void updateAllGhosts();
+
+  /// Moves to a new owned/ghost distribution, carrying every field along.
+  void redistribute(const Redistribution& plan);
+
+ private:
+  struct Field;
+  Field& find(const std::string& name) const;
+  void adoptIds();
+
+  Teuchos::RCP<const Comm> comm_;
+  Teuchos::RCP<const Map> ownedMap_;
+  Teuchos::RCP<const Map> overlapMap_;
+  Teuchos::RCP<const Import> halo_;
+  std::map<std::string, std::unique_ptr<Field>> fields_;
+  const GlobalId* ids_ = nullptr;
+  int numOwned_ = 0;
+  int numLocal_ = 0;
+};
+
+}  // namespace nami

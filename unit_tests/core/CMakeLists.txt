@@ -1,0 +1,1 @@
+nami_add_unit_test(core_kernels SOURCES KernelTest.cpp DEPENDS Nami::core)
