@@ -1,1 +1,6 @@
 add_subdirectory(core)
+add_subdirectory(input)
+add_subdirectory(partition)
+add_subdirectory(neighbors)
+add_subdirectory(scene)
+add_subdirectory(operators)

@@ -1,0 +1,41 @@
+#include "input/PointValidator.hpp"
+
+#include <ostream>
+#include <stdexcept>
+#include <Teuchos_Array.hpp>
+#include <Teuchos_ParameterEntry.hpp>
+#include <Teuchos_ParameterListExceptions.hpp>
+#include <Teuchos_StrUtils.hpp>
+
+namespace nami {
+
+PointValidator::PointValidator(int size) : size_(size)
+{
+  if (size < 1) throw std::invalid_argument("PointValidator: size must be positive, got " + std::to_string(size));
+}
+
+const std::string PointValidator::getXMLTypeName() const { return "PointValidator"; }
+
+void PointValidator::printDoc(const std::string& docString, std::ostream& out) const
+{
+  Teuchos::StrUtils::printLines(out, "# ", docString);
+  out << "#   exactly " << size_ << " numbers, written {x,y,...}\n";
+}
+
+Teuchos::ParameterEntryValidator::ValidStringsList PointValidator::validStringValues() const { return Teuchos::null; }
+
+void PointValidator::validate(const Teuchos::ParameterEntry& entry, const std::string& paramName,
+                              const std::string& sublistName) const
+{
+  const Teuchos::any& value = entry.getAny(false);
+  if (value.type() != typeid(Teuchos::Array<double>))
+    throw Teuchos::Exceptions::InvalidParameterType("parameter '" + paramName + "' in sublist '" + sublistName +
+                                                    "' must be Array(double), not " + value.typeName());
+  const auto length = Teuchos::any_cast<Teuchos::Array<double>>(value).size();
+  if (length != size_)
+    throw Teuchos::Exceptions::InvalidParameterValue("parameter '" + paramName + "' in sublist '" + sublistName +
+                                                     "' must have " + std::to_string(size_) + " entries, not " +
+                                                     std::to_string(length));
+}
+
+}  // namespace nami

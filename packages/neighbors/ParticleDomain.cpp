@@ -1,0 +1,111 @@
+#include "neighbors/ParticleDomain.hpp"
+
+#include <cmath>
+
+#include <Teuchos_CommHelpers.hpp>
+#include <Teuchos_TimeMonitor.hpp>
+
+#include "core/RawMpi.hpp"
+#include "neighbors/RedistributionPlanner.hpp"
+
+namespace nami {
+
+template <int Dim>
+ParticleDomain<Dim>::ParticleDomain(ParticleSet<Dim>& particles, const DomainSettings<Dim>& settings)
+    : particles_(particles),
+      settings_(settings),
+      grid_(settings.lower, settings.upper, settings.support + settings.skin)
+{
+}
+
+template <int Dim>
+void ParticleDomain<Dim>::repartition()
+{
+  Teuchos::TimeMonitor timer(*Teuchos::TimeMonitor::getNewTimer("Nami: repartition"));
+  // Global particle count per cell, the partitioner's vertex weights.
+  std::vector<double> weights(grid_.numCells(), 0.0);
+  const ConstFieldView x = particles_.field(fields::position);
+  for (int i = 0; i < particles_.numOwned(); ++i) {
+    Point<Dim> p;
+    for (int a = 0; a < Dim; ++a) p[a] = x(i, a);
+    if (grid_.contains(p)) weights[grid_.idOf(grid_.cellOf(p))] += 1.0;
+  }
+  MPI_Allreduce(MPI_IN_PLACE, weights.data(), static_cast<int>(weights.size()), MPI_DOUBLE, MPI_SUM,
+                rawMpiComm(*particles_.comm()));
+  owner_ = partitionCells(settings_.method, grid_, weights, particles_.comm());
+  ++counters_.repartitions;
+}
+
+template <int Dim>
+void ParticleDomain<Dim>::migrate()
+{
+  auto result = [&] {
+    Teuchos::TimeMonitor timer(*Teuchos::TimeMonitor::getNewTimer("Nami: rebuild: plan"));
+    return planRedistribution(particles_, grid_, owner_);
+  }();
+  {
+    Teuchos::TimeMonitor timer(*Teuchos::TimeMonitor::getNewTimer("Nami: rebuild: migrate + ghosts"));
+    particles_.redistribute(result.plan);
+  }
+  lastRemoved_ = std::move(result.removedIds);
+  GlobalId removed = 0;
+  Teuchos::reduceAll(*particles_.comm(), Teuchos::REDUCE_SUM, result.removedLocal, Teuchos::outArg(removed));
+  counters_.removed += removed;
+}
+
+template <int Dim>
+void ParticleDomain<Dim>::rebuild()
+{
+  if (owner_.empty()) repartition();
+  migrate();
+  if (particles_.comm()->getSize() > 1 && imbalance() > settings_.imbalanceThreshold) {
+    repartition();
+    migrate();
+  }
+  {
+    Teuchos::TimeMonitor timer(*Teuchos::TimeMonitor::getNewTimer("Nami: rebuild: neighbour list"));
+    list_.build(particles_, grid_, settings_.support + settings_.skin);
+  }
+
+  const ConstFieldView x = particles_.field(fields::position);
+  positionsAtRebuild_.resize(static_cast<std::size_t>(particles_.numOwned()) * Dim);
+  for (int i = 0; i < particles_.numOwned(); ++i)
+    for (int a = 0; a < Dim; ++a) positionsAtRebuild_[i * Dim + a] = x(i, a);
+  ++counters_.rebuilds;
+}
+
+template <int Dim>
+bool ParticleDomain<Dim>::needsRebuild() const
+{
+  if (settings_.skin <= 0.0 || positionsAtRebuild_.size() != static_cast<std::size_t>(particles_.numOwned()) * Dim)
+    return true;
+  const ConstFieldView x = particles_.field(fields::position);
+  const double limit2 = 0.25 * settings_.skin * settings_.skin;
+  int moved = 0;
+  for (int i = 0; i < particles_.numOwned() && !moved; ++i) {
+    double d2 = 0.0;
+    for (int a = 0; a < Dim; ++a) {
+      const double d = x(i, a) - positionsAtRebuild_[i * Dim + a];
+      d2 += d * d;
+    }
+    moved = !(d2 <= limit2);  // NaN positions force a rebuild, which removes them
+  }
+  int any = 0;
+  Teuchos::reduceAll(*particles_.comm(), Teuchos::REDUCE_MAX, moved, Teuchos::outArg(any));
+  return any != 0;
+}
+
+template <int Dim>
+double ParticleDomain<Dim>::imbalance() const
+{
+  const GlobalId mine = particles_.numOwned();
+  GlobalId maxOwned = 0, total = 0;
+  Teuchos::reduceAll(*particles_.comm(), Teuchos::REDUCE_MAX, mine, Teuchos::outArg(maxOwned));
+  Teuchos::reduceAll(*particles_.comm(), Teuchos::REDUCE_SUM, mine, Teuchos::outArg(total));
+  if (total == 0) return 1.0;
+  return static_cast<double>(maxOwned) * particles_.comm()->getSize() / static_cast<double>(total);
+}
+
+NAMI_INSTANTIATE_FOR_DIMENSIONS(ParticleDomain)
+
+}  // namespace nami

@@ -1,0 +1,71 @@
+#pragma once
+// The distributed particle domain: cell ownership, migration, ghosts and the
+// neighbour list, kept consistent with one call.
+//
+//   domain.rebuild();           // after positions moved past the skin
+//   domain.updateGhosts({...}); // between rebuilds, reusing the halo Import
+//
+// Lists are built with radius support + skin and reused until some particle
+// moved more than skin/2, so a rebuild is not needed every step.
+#include <string>
+#include <vector>
+
+#include "core/CellGrid.hpp"
+#include "core/ParticleSet.hpp"
+#include "neighbors/NeighborList.hpp"
+#include "partition/CellPartitioner.hpp"
+
+namespace nami {
+
+template <int Dim>
+struct DomainSettings {
+  Point<Dim> lower{};            ///< domain box; particles leaving it are removed
+  Point<Dim> upper{};
+  double support = 0.0;          ///< kernel support radius
+  double skin = 0.0;             ///< extra search distance (absolute length)
+  PartitionMethod method = PartitionMethod::Metis;
+  double imbalanceThreshold = 1.1;  ///< repartition when max/mean owned particles exceeds it
+};
+
+struct RebuildCounters {
+  int rebuilds = 0;
+  int repartitions = 0;
+  GlobalId removed = 0;  ///< particles that left the domain box, over all ranks
+};
+
+template <int Dim>
+class ParticleDomain {
+ public:
+  ParticleDomain(ParticleSet<Dim>& particles, const DomainSettings<Dim>& settings);
+
+  /// Collective: repartitions if needed, migrates, rebuilds ghosts and the list.
+  void rebuild();
+  /// Collective: true when some particle moved more than skin/2 since the last rebuild.
+  bool needsRebuild() const;
+  void updateGhosts(const std::vector<std::string>& names) { particles_.updateGhosts(names); }
+
+  const NeighborList<Dim>& neighbors() const { return list_; }
+  const CellGrid<Dim>& grid() const { return grid_; }
+  const std::vector<int>& cellOwner() const { return owner_; }
+  const DomainSettings<Dim>& settings() const { return settings_; }
+  const RebuildCounters& counters() const { return counters_; }
+  /// IDs this rank removed at the last rebuild (left the domain box).
+  const std::vector<GlobalId>& lastRemoved() const { return lastRemoved_; }
+  /// max/mean of owned particles over ranks (collective).
+  double imbalance() const;
+
+ private:
+  void repartition();
+  void migrate();
+
+  ParticleSet<Dim>& particles_;
+  DomainSettings<Dim> settings_;
+  CellGrid<Dim> grid_;
+  std::vector<int> owner_;
+  NeighborList<Dim> list_;
+  std::vector<double> positionsAtRebuild_;
+  std::vector<GlobalId> lastRemoved_;
+  RebuildCounters counters_;
+};
+
+}  // namespace nami

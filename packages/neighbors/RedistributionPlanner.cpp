@@ -1,0 +1,100 @@
+#include "neighbors/RedistributionPlanner.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+
+#include <Teuchos_Comm.hpp>
+
+#include "core/RawMpi.hpp"
+
+namespace nami {
+
+namespace {
+// One particle sent to one rank: its new owner decides whether the receiver
+// stores it as owned (owner == receiver) or as a ghost.
+struct Record {
+  GlobalId id;
+  std::uint64_t cellKey;
+  int owner;
+  int source;
+};
+
+std::vector<Record> exchangeRecords(const std::vector<std::vector<Record>>& outgoing, MPI_Comm comm)
+{
+  const int size = static_cast<int>(outgoing.size());
+  std::vector<int> sendCounts(size), recvCounts(size), sendOffsets(size + 1, 0), recvOffsets(size + 1, 0);
+  for (int r = 0; r < size; ++r) sendCounts[r] = static_cast<int>(outgoing[r].size() * sizeof(Record));
+  MPI_Alltoall(sendCounts.data(), 1, MPI_INT, recvCounts.data(), 1, MPI_INT, comm);
+  for (int r = 0; r < size; ++r) {
+    sendOffsets[r + 1] = sendOffsets[r] + sendCounts[r];
+    recvOffsets[r + 1] = recvOffsets[r] + recvCounts[r];
+  }
+  std::vector<Record> send(sendOffsets[size] / sizeof(Record));
+  for (int r = 0; r < size; ++r)
+    std::copy(outgoing[r].begin(), outgoing[r].end(), send.begin() + sendOffsets[r] / sizeof(Record));
+  std::vector<Record> received(recvOffsets[size] / sizeof(Record));
+  MPI_Alltoallv(send.data(), sendCounts.data(), sendOffsets.data(), MPI_BYTE, received.data(), recvCounts.data(),
+                recvOffsets.data(), MPI_BYTE, comm);
+  return received;
+}
+}  // namespace
+
+template <int Dim>
+RedistributionResult<Dim> planRedistribution(const ParticleSet<Dim>& particles, const CellGrid<Dim>& grid,
+                                             const std::vector<int>& cellOwner)
+{
+  const auto& comm = *particles.comm();
+  const int me = comm.getRank();
+  const int size = comm.getSize();
+  const ConstFieldView x = particles.field(fields::position);
+
+  RedistributionResult<Dim> result;
+  std::vector<std::vector<Record>> outgoing(size);
+  std::vector<int> ghostRanks;
+  for (int i = 0; i < particles.numOwned(); ++i) {
+    Point<Dim> p;
+    for (int a = 0; a < Dim; ++a) p[a] = x(i, a);
+    if (!grid.contains(p)) {  // also catches NaN coordinates
+      ++result.removedLocal;
+      result.removedIds.push_back(particles.id(i));
+      continue;
+    }
+    const auto cell = grid.cellOf(p);
+    const int owner = cellOwner[grid.idOf(cell)];
+    const Record record{particles.id(i), grid.mortonKey(cell), owner, me};
+    outgoing[owner].push_back(record);
+    ghostRanks.clear();
+    grid.forEachNeighborCell(cell, [&](const auto& n) {
+      const int r = cellOwner[grid.idOf(n)];
+      if (r != owner && std::find(ghostRanks.begin(), ghostRanks.end(), r) == ghostRanks.end()) ghostRanks.push_back(r);
+    });
+    for (int r : ghostRanks) outgoing[r].push_back(record);
+  }
+
+  std::vector<Record> received = exchangeRecords(outgoing, rawMpiComm(comm));
+  auto ownedEnd = std::partition(received.begin(), received.end(), [me](const Record& r) { return r.owner == me; });
+  std::sort(received.begin(), ownedEnd, [](const Record& a, const Record& b) {
+    return a.cellKey != b.cellKey ? a.cellKey < b.cellKey : a.id < b.id;
+  });
+  std::sort(ownedEnd, received.end(), [](const Record& a, const Record& b) {
+    return a.owner != b.owner ? a.owner < b.owner : a.id < b.id;
+  });
+
+  Redistribution& plan = result.plan;
+  for (auto it = received.begin(); it != ownedEnd; ++it) {
+    plan.owned.push_back(it->id);
+    plan.ownedSource.push_back(it->source);
+  }
+  for (auto it = ownedEnd; it != received.end(); ++it) {
+    plan.ghosts.push_back(it->id);
+    plan.ghostOwner.push_back(it->owner);
+    plan.ghostSource.push_back(it->source);
+  }
+  return result;
+}
+
+template RedistributionResult<2> planRedistribution<2>(const ParticleSet<2>&, const CellGrid<2>&, const std::vector<int>&);
+template RedistributionResult<3> planRedistribution<3>(const ParticleSet<3>&, const CellGrid<3>&, const std::vector<int>&);
+
+}  // namespace nami

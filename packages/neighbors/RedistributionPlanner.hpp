@@ -1,0 +1,27 @@
+#pragma once
+// Decides, from the cell ownership, where every owned particle goes at a
+// rebuild: to the rank owning its cell (migration) and, as a ghost, to every
+// other rank owning one of the 3^Dim cells around it. One all-to-all exchange
+// of small records; particles outside the domain box are dropped and counted.
+#include <vector>
+
+#include "core/CellGrid.hpp"
+#include "core/ParticleSet.hpp"
+#include "core/Redistribution.hpp"
+
+namespace nami {
+
+template <int Dim>
+struct RedistributionResult {
+  Redistribution plan;
+  GlobalId removedLocal = 0;  ///< owned particles of this rank that left the domain (not in the plan)
+  std::vector<GlobalId> removedIds;
+};
+
+/// Collective. Owned particles end up ordered by the Z-order of their cell,
+/// then by ID; ghosts are blocked by owning rank, then ordered by ID.
+template <int Dim>
+RedistributionResult<Dim> planRedistribution(const ParticleSet<Dim>& particles, const CellGrid<Dim>& grid,
+                                             const std::vector<int>& cellOwner);
+
+}  // namespace nami

@@ -1,0 +1,3 @@
+nami_add_package(operators
+  SOURCES SummationDensity.cpp
+  DEPENDS Nami::neighbors)

@@ -1,0 +1,3 @@
+nami_add_package(partition
+  SOURCES CellPartitioner.cpp MetisPartitioner.cpp RcbPartitioner.cpp
+  DEPENDS Nami::core nami_metis)

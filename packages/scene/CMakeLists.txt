@@ -1,0 +1,3 @@
+nami_add_package(scene
+  SOURCES LatticeBox.cpp ParticleBuilder.cpp
+  DEPENDS Nami::core)

@@ -1,0 +1,48 @@
+#include "scene/ParticleBuilder.hpp"
+
+#include <cmath>
+
+#include <Teuchos_Comm.hpp>
+
+namespace nami {
+
+template <int Dim>
+std::unique_ptr<ParticleSet<Dim>> buildParticles(const Teuchos::RCP<const Teuchos::Comm<int>>& comm,
+                                                 const std::vector<LatticeBox<Dim>>& boxes, double density)
+{
+  GlobalId total = 0;
+  for (const auto& box : boxes) total += box.count();
+  const GlobalId rank = comm->getRank(), size = comm->getSize();
+  const GlobalId begin = total * rank / size, end = total * (rank + 1) / size;
+
+  std::vector<GlobalId> ids;
+  ids.reserve(end - begin);
+  for (GlobalId id = begin; id < end; ++id) ids.push_back(id);
+  auto particles = std::make_unique<ParticleSet<Dim>>(comm, ids);
+  particles->addField(fields::mass);
+  particles->addField(fields::volume);
+
+  FieldView x = particles->field(fields::position);
+  FieldView kind = particles->field(fields::kind);
+  FieldView mass = particles->field(fields::mass);
+  FieldView volume = particles->field(fields::volume);
+  GlobalId first = 0;
+  std::size_t b = 0;
+  for (GlobalId id = begin; id < end; ++id) {
+    while (id >= first + boxes[b].count()) first += boxes[b++].count();
+    const int i = static_cast<int>(id - begin);
+    const Point<Dim> p = boxes[b].position(id - first);
+    for (int a = 0; a < Dim; ++a) x(i, a) = p[a];
+    kind(i) = static_cast<double>(boxes[b].kind());
+    volume(i) = std::pow(boxes[b].spacing(), Dim);
+    mass(i) = density * volume(i);
+  }
+  return particles;
+}
+
+template std::unique_ptr<ParticleSet<2>> buildParticles<2>(const Teuchos::RCP<const Teuchos::Comm<int>>&,
+                                                           const std::vector<LatticeBox<2>>&, double);
+template std::unique_ptr<ParticleSet<3>> buildParticles<3>(const Teuchos::RCP<const Teuchos::Comm<int>>&,
+                                                           const std::vector<LatticeBox<3>>&, double);
+
+}  // namespace nami

@@ -1,0 +1,22 @@
+#pragma once
+// Creates the ParticleSet of a scene from lattice boxes. IDs run
+// consecutively over the boxes in the order given; each rank creates a
+// contiguous share of them, so no rank ever holds the whole scene. The first
+// rebuild of the ParticleDomain then moves every particle to its owner.
+#include <memory>
+#include <vector>
+
+#include <Teuchos_RCP.hpp>
+
+#include "core/ParticleSet.hpp"
+#include "scene/LatticeBox.hpp"
+
+namespace nami {
+
+/// Fills position and kind; mass and volume are set to spacing^Dim * density
+/// and spacing^Dim (fields "mass" and "volume").
+template <int Dim>
+std::unique_ptr<ParticleSet<Dim>> buildParticles(const Teuchos::RCP<const Teuchos::Comm<int>>& comm,
+                                                 const std::vector<LatticeBox<Dim>>& boxes, double density);
+
+}  // namespace nami
