@@ -1,4 +1,11 @@
+# nami: the driver that runs one XML input deck.
+add_executable(nami nami.cpp)
+target_link_libraries(nami PRIVATE Nami::simulation)
+nami_set_warnings(nami)
+
+# Benchmarks: print numbers, assert nothing (see doc/performance.md).
 add_executable(nami-bench-neighbors NeighborBenchmark.cpp)
 target_link_libraries(nami-bench-neighbors PRIVATE Nami::operators Nami::scene)
 nami_set_warnings(nami-bench-neighbors)
-install(TARGETS nami-bench-neighbors RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+
+install(TARGETS nami nami-bench-neighbors RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

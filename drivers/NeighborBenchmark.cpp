@@ -16,7 +16,7 @@
 #include <Teuchos_GlobalMPISession.hpp>
 #include <Teuchos_TimeMonitor.hpp>
 
-#include "PeakMemory.hpp"
+#include "core/PeakMemory.hpp"
 #include "core/Kernel.hpp"
 #include "neighbors/ParticleDomain.hpp"
 #include "operators/SummationDensity.hpp"

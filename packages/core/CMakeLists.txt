@@ -1,3 +1,3 @@
 nami_add_package(core
-  SOURCES Kernel.cpp CellGrid.cpp ParticleSet.cpp RawMpi.cpp
-  DEPENDS nami_trilinos)
+  SOURCES Kernel.cpp KernelParameters.cpp CellGrid.cpp ParticleSet.cpp RawMpi.cpp
+  DEPENDS Nami::input nami_trilinos)

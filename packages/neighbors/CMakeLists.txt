@@ -1,3 +1,3 @@
 nami_add_package(neighbors
-  SOURCES RedistributionPlanner.cpp NeighborList.cpp ParticleDomain.cpp
+  SOURCES DomainParameters.cpp RedistributionPlanner.cpp NeighborList.cpp ParticleDomain.cpp
   DEPENDS Nami::partition)

@@ -1,3 +1,3 @@
 nami_add_package(scene
-  SOURCES LatticeBox.cpp ParticleBuilder.cpp
+  SOURCES LatticeBox.cpp ParticleBuilder.cpp SceneParameters.cpp
   DEPENDS Nami::core)

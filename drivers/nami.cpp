@@ -1,0 +1,86 @@
+// nami: runs one Nami input deck.
+//
+// Sample runs:
+//   mpirun -np 2 build/drivers/nami inputs/particle_block.xml
+//   mpirun -np 2 build/drivers/nami inputs/particle_block.xml --set "Scene/Particle Spacing=0.0025"
+//   build/drivers/nami --print-defaults 3 > my_run.xml
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include <Teuchos_DefaultComm.hpp>
+#include <Teuchos_GlobalMPISession.hpp>
+
+#include "input/DefaultsWriter.hpp"
+#include "input/InputValidation.hpp"
+#include "simulation/InputSchema.hpp"
+#include "simulation/Simulation.hpp"
+
+namespace {
+const char* usage =
+    "usage: nami INPUT.xml [--set Path/To/Parameter=value ...]\n"
+    "       nami --print-defaults [2|3]   print the complete documented input with every default\n"
+    "       nami --help\n";
+
+struct Arguments {
+  std::string input;
+  std::vector<std::string> overrides;
+  int printDefaults = 0;  // dimension to print, 0 = run
+};
+
+Arguments parse(int argc, char* argv[])
+{
+  Arguments args;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (a == "--help" || a == "-h") throw nami::InputError(usage);
+    if (a == "--print-defaults") {
+      args.printDefaults = 2;
+      if (i + 1 < argc && (std::string(argv[i + 1]) == "2" || std::string(argv[i + 1]) == "3"))
+        args.printDefaults = std::stoi(argv[++i]);
+    } else if (a == "--set") {
+      if (i + 1 >= argc) throw nami::InputError("--set needs an assignment Path/To/Parameter=value");
+      args.overrides.push_back(argv[++i]);
+    } else if (a.rfind("--set=", 0) == 0) {
+      args.overrides.push_back(a.substr(6));
+    } else if (a.rfind("-", 0) == 0) {
+      throw nami::InputError("unknown option '" + a + "'\n" + usage);
+    } else if (args.input.empty()) {
+      args.input = a;
+    } else {
+      throw nami::InputError("more than one input file given ('" + args.input + "', '" + a + "')\n" + usage);
+    }
+  }
+  if (args.input.empty() && args.printDefaults == 0) throw nami::InputError(std::string("no input file given\n") + usage);
+  return args;
+}
+}  // namespace
+
+int main(int argc, char* argv[])
+{
+  Teuchos::GlobalMPISession mpi(&argc, &argv, nullptr);
+  auto comm = Teuchos::DefaultComm<int>::getComm();
+  const bool root = comm->getRank() == 0;
+  try {
+    const Arguments args = parse(argc, argv);
+    if (args.printDefaults != 0) {
+      if (root) nami::writeDocumentedDefaults(std::cout, *nami::validInput(args.printDefaults));
+      return 0;
+    }
+    const auto input = nami::loadInput(args.input, args.overrides);
+    if (input->get<int>("Dimension") == 2) {
+      nami::Simulation<2> simulation(comm, *input);
+      simulation.run(std::cout);
+    } else {
+      nami::Simulation<3> simulation(comm, *input);
+      simulation.run(std::cout);
+    }
+  } catch (const nami::InputError& e) {
+    if (root) std::cerr << "nami: input error:\n" << e.what() << std::endl;
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "nami: rank " << comm->getRank() << ": " << e.what() << std::endl;
+    return 1;
+  }
+  return 0;
+}

@@ -1,0 +1,59 @@
+#include "simulation/InputSchema.hpp"
+
+#include "core/KernelParameters.hpp"
+#include "input/InputValidation.hpp"
+#include "input/ParameterSpec.hpp"
+#include "neighbors/DomainParameters.hpp"
+#include "partition/PartitionParameters.hpp"
+#include "scene/SceneParameters.hpp"
+
+namespace nami {
+
+namespace {
+const char* dimensionName = "Dimension";
+
+// The dimension decides the shape of the rest of the schema, so it is read
+// (and checked) first.
+int dimensionOf(const Teuchos::ParameterList& input)
+{
+  if (!input.isParameter(dimensionName)) return 2;
+  if (!input.isType<int>(dimensionName))
+    throw InputError("parameter 'Nami/Dimension' must be an int (2 or 3), got type '" +
+                     input.getEntry(dimensionName).getAny().typeName() + "'");
+  const int dim = input.get<int>(dimensionName);
+  if (dim != 2 && dim != 3)
+    throw InputError("parameter 'Nami/Dimension' = " + std::to_string(dim) + " is not accepted; accepted: 2, 3");
+  return dim;
+}
+}  // namespace
+
+Teuchos::RCP<Teuchos::ParameterList> validInput(int dim)
+{
+  auto valid = Teuchos::rcp(new Teuchos::ParameterList("Nami"));
+  addInteger(*valid, dimensionName, dim, 2, 3, "Spatial dimension of the run");
+  declareSceneParameters(*valid, dim);
+  declareKernelParameters(*valid);
+  declareDomainParameters(*valid, dim);
+  declarePartitionParameters(*valid);
+  return valid;
+}
+
+void validateRunInput(Teuchos::ParameterList& input)
+{
+  validateInput(input, *validInput(dimensionOf(input)));
+}
+
+Teuchos::RCP<Teuchos::ParameterList> loadInput(const std::string& path, const std::vector<std::string>& overrides)
+{
+  auto input = readInputFile(path);
+  // A "Dimension=3" override changes the schema the others are read against.
+  for (const auto& assignment : overrides)
+    if (assignment.rfind(std::string(dimensionName) + "=", 0) == 0)
+      applyOverride(*input, *validInput(2), assignment);
+  const auto valid = validInput(dimensionOf(*input));
+  for (const auto& assignment : overrides) applyOverride(*input, *valid, assignment);
+  validateInput(*input, *valid);
+  return input;
+}
+
+}  // namespace nami

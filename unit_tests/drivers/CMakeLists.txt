@@ -1,0 +1,30 @@
+# Driver-level tests: the real input schema, through the real executable.
+set(expect ${CMAKE_CURRENT_SOURCE_DIR}/expect_input_error.sh)
+set(decks ${CMAKE_CURRENT_SOURCE_DIR}/bad_inputs)
+set(scratch ${CMAKE_CURRENT_BINARY_DIR}/scratch)
+
+function(nami_add_input_error_test name)
+  add_test(NAME driver_input_error_${name}
+    COMMAND ${expect} $<TARGET_FILE:nami> ${decks}/${name}.xml ${scratch}/${name} ${ARGN})
+  set_tests_properties(driver_input_error_${name} PROPERTIES LABELS "driver")
+endfunction()
+
+nami_add_input_error_test(unknown_name "unknown parameter 'Nami/Scene/Partcle Spacing'" "Particle Spacing")
+nami_add_input_error_test(wrong_type "Nami/Scene/Particle Spacing" "double" "string")
+nami_add_input_error_test(bad_enum "Nami/Kernel/Type" "Gaussian" "Wendland C2" "Cubic Spline" "Quintic Spline")
+nami_add_input_error_test(out_of_range "Nami/Scene/Particle Spacing" "-0.01")
+nami_add_input_error_test(wrong_point_length "Nami/Domain/Lower Corner" "2")
+nami_add_input_error_test(bad_dimension "Nami/Dimension" "4" "accepted: 2, 3")
+nami_add_input_error_test(inverted_domain "Nami/Domain" "Upper Corner" "Lower Corner")
+nami_add_input_error_test(malformed_xml "malformed_xml.xml")
+
+# The documented defaults are themselves a valid input that runs.
+string(REPLACE ";" " " mpiexec_flags "${NAMI_MPIEXEC_FLAGS}")
+foreach(dim 2 3)
+  add_test(NAME driver_print_defaults_runs_${dim}d
+    COMMAND bash -c "set -eo pipefail; '$<TARGET_FILE:nami>' --print-defaults ${dim} > defaults_${dim}d.xml; \
+${MPIEXEC_EXECUTABLE} -np 2 ${mpiexec_flags} '$<TARGET_FILE:nami>' defaults_${dim}d.xml | tee run_${dim}d.log; \
+grep -q '${dim}D, 2 rank' run_${dim}d.log"
+    WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+  set_tests_properties(driver_print_defaults_runs_${dim}d PROPERTIES LABELS "driver" PROCESSORS 2)
+endforeach()

@@ -1,0 +1,1 @@
+<ParameterList name="Nami"><Parameter name="Dimension" type="int" value="2"/>
