@@ -16,7 +16,6 @@ endif()
 option(NAMI_WARNINGS_AS_ERRORS "Treat warnings in Nami's own code as errors" OFF)
 option(NAMI_BUILD_TESTS "Build unit tests and register them with CTest" ON)
 option(BUILD_SHARED_LIBS "Build Nami's libraries as shared libraries" ON)
-set(CMAKE_INSTALL_RPATH "${CMAKE_INSTALL_PREFIX}/${CMAKE_INSTALL_LIBDIR}")
 set(CMAKE_INSTALL_RPATH_USE_LINK_PATH ON)
 
 include(GNUInstallDirs)

@@ -1,6 +1,13 @@
 # nami_add_package(<name> SOURCES ... DEPENDS ...)
 # One library per package folder; public headers are the folder's *.hpp, and
 # they are included as "<package>/<Header>.hpp" (e.g. "core/Kernel.hpp").
+
+# Installed binaries find Nami's libraries relative to themselves, so that an
+# install tree works under any prefix (cmake --install --prefix ...): libraries
+# through $ORIGIN, executables in bin/ through $ORIGIN/../lib.
+file(RELATIVE_PATH _nami_bin_to_lib ${CMAKE_INSTALL_FULL_BINDIR} ${CMAKE_INSTALL_FULL_LIBDIR})
+set(CMAKE_INSTALL_RPATH "$ORIGIN" "$ORIGIN/${_nami_bin_to_lib}")
+
 function(nami_add_package name)
   cmake_parse_arguments(ARG "" "" "SOURCES;DEPENDS" ${ARGN})
   set(target nami_${name})

@@ -3,6 +3,7 @@
 # Release build in ./build. Idempotent: re-running only rebuilds what changed.
 #   scripts/setup.sh            install + configure + build
 #   NAMI_SKIP_APT=1 scripts/setup.sh   skip the package step
+#   NAMI_BUILD_TYPE=Debug NAMI_CMAKE_ARGS="-DFOO=ON" scripts/setup.sh
 set -euo pipefail
 here=$(cd "$(dirname "$0")/.." && pwd)
 cd "$here"
@@ -32,6 +33,9 @@ if [ "${NAMI_SKIP_APT:-0}" != 1 ]; then
 fi
 
 build_type=${NAMI_BUILD_TYPE:-Release}
+cmake_args=(${NAMI_CMAKE_ARGS:-})
+# CI builds Nami's own code with warnings as errors.
+[ "${CI:-}" = true ] && cmake_args+=(-DNAMI_WARNINGS_AS_ERRORS=ON)
 jobs=${NAMI_JOBS:-$(nproc)}
-cmake -S . -B build -DCMAKE_BUILD_TYPE="$build_type" ${NAMI_CMAKE_ARGS:-}
+cmake -S . -B build -DCMAKE_BUILD_TYPE="$build_type" "${cmake_args[@]}"
 cmake --build build -j "$jobs"

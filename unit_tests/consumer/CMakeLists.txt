@@ -1,0 +1,19 @@
+# consumer_find_package: installs this build tree into a fresh prefix and builds
+# and runs an out-of-tree project (project/) that does find_package(Nami).
+# Runs against what `cmake --build` already produced; it rebuilds nothing.
+string(REPLACE ";" " " _nami_consumer_mpi_flags "${NAMI_MPIEXEC_FLAGS}")
+add_test(NAME consumer_find_package
+  COMMAND ${CMAKE_COMMAND}
+    -DNAMI_BINARY_DIR=${PROJECT_BINARY_DIR}
+    -DCONSUMER_SOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/project
+    -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/work
+    "-DGENERATOR=${CMAKE_GENERATOR}"
+    -DCXX_COMPILER=${CMAKE_CXX_COMPILER}
+    -DBUILD_TYPE=${CMAKE_BUILD_TYPE}
+    -DMPIEXEC=${MPIEXEC_EXECUTABLE}
+    -DMPIEXEC_NUMPROC_FLAG=${MPIEXEC_NUMPROC_FLAG}
+    "-DMPIEXEC_FLAGS=${_nami_consumer_mpi_flags}"
+    -DNP=2
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/build_consumer.cmake)
+set_tests_properties(consumer_find_package PROPERTIES
+  LABELS consumer TIMEOUT 600 PROCESSORS 2 RUN_SERIAL TRUE)
