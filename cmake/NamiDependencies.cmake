@@ -21,5 +21,10 @@ find_package(HDF5 REQUIRED COMPONENTS C)
 if(NOT HDF5_IS_PARALLEL)
   message(FATAL_ERROR "Nami needs a parallel (MPI) HDF5; on Debian install libhdf5-openmpi-dev")
 endif()
+# Plain paths rather than HDF5::HDF5, which an installed NamiConfig.cmake would
+# have to find again; HDF5's MPI comes with nami_trilinos (MPI::MPI_CXX).
+add_library(nami_hdf5 INTERFACE)
+target_include_directories(nami_hdf5 SYSTEM INTERFACE ${HDF5_C_INCLUDE_DIRS})
+target_link_libraries(nami_hdf5 INTERFACE ${HDF5_C_LIBRARIES})
 
 find_package(Boost 1.74 REQUIRED)

@@ -1,4 +1,5 @@
-// nami: runs one Nami input deck.
+// nami: runs one Nami input deck. Exit status: 0 done, 1 error, 2 bad input,
+// 3 blow-up (reported with step, time and worst particle).
 //
 // Sample runs:
 //   mpirun -np 2 build/drivers/nami inputs/particle_block.xml
@@ -13,18 +14,20 @@
 
 #include "input/DefaultsWriter.hpp"
 #include "input/InputValidation.hpp"
+#include "simulation/BlowUpCheck.hpp"
 #include "simulation/InputSchema.hpp"
 #include "simulation/Simulation.hpp"
 
 namespace {
 const char* usage =
-    "usage: nami INPUT.xml [--set Path/To/Parameter=value ...]\n"
+    "usage: nami INPUT.xml [--set Path/To/Parameter=value ...] [--restart CHECKPOINT.h5]\n"
     "       nami --print-defaults [2|3]   print the complete documented input with every default\n"
     "       nami --help\n";
 
 struct Arguments {
   std::string input;
   std::vector<std::string> overrides;
+  std::string restart;
   int printDefaults = 0;  // dimension to print, 0 = run
 };
 
@@ -41,6 +44,9 @@ Arguments parse(int argc, char* argv[])
     } else if (a == "--set") {
       if (i + 1 >= argc) throw nami::InputError("--set needs an assignment Path/To/Parameter=value");
       args.overrides.push_back(argv[++i]);
+    } else if (a == "--restart") {
+      if (i + 1 >= argc) throw nami::InputError("--restart needs a checkpoint file");
+      args.restart = argv[++i];
     } else if (a.rfind("--set=", 0) == 0) {
       args.overrides.push_back(a.substr(6));
     } else if (a.rfind("-", 0) == 0) {
@@ -69,15 +75,18 @@ int main(int argc, char* argv[])
     }
     const auto input = nami::loadInput(args.input, args.overrides);
     if (input->get<int>("Dimension") == 2) {
-      nami::Simulation<2> simulation(comm, *input);
+      nami::Simulation<2> simulation(comm, *input, args.restart);
       simulation.run(std::cout);
     } else {
-      nami::Simulation<3> simulation(comm, *input);
+      nami::Simulation<3> simulation(comm, *input, args.restart);
       simulation.run(std::cout);
     }
   } catch (const nami::InputError& e) {
     if (root) std::cerr << "nami: input error:\n" << e.what() << std::endl;
     return 2;
+  } catch (const nami::BlowUpError& e) {
+    if (root) std::cerr << "nami: " << e.what() << std::endl;
+    return 3;
   } catch (const std::exception& e) {
     std::cerr << "nami: rank " << comm->getRank() << ": " << e.what() << std::endl;
     return 1;

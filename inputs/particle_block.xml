@@ -14,11 +14,14 @@
   </ParameterList>
   <ParameterList name="Kernel">
     <Parameter name="Type" type="string" value="Wendland C2"/>
-    <Parameter name="Smoothing Length Ratio" type="double" value="1.3"/>
+    <Parameter name="Smoothing Length Ratio" type="double" value="1.5"/>
   </ParameterList>
   <ParameterList name="Domain">
     <Parameter name="Lower Corner" type="Array(double)" value="{-0.1, -0.1}"/>
     <Parameter name="Upper Corner" type="Array(double)" value="{1.1, 1.1}"/>
+  </ParameterList>
+  <ParameterList name="Scheme">
+    <Parameter name="Name" type="string" value="None"/>
   </ParameterList>
   <ParameterList name="Partition">
     <Parameter name="Method" type="string" value="METIS"/>

@@ -54,4 +54,19 @@ Kernel<Dim>::Kernel(KernelType type, double smoothingLength)
 
 NAMI_INSTANTIATE_FOR_DIMENSIONS(Kernel)
 
+template <int Dim>
+double latticeSum(const Kernel<Dim>& kernel, double dx)
+{
+  const int m = static_cast<int>(std::ceil(kernel.support() / dx));
+  const int kMax = Dim == 3 ? m : 0;
+  double sum = 0.0;
+  for (int i = -m; i <= m; ++i)
+    for (int j = -m; j <= m; ++j)
+      for (int k = -kMax; k <= kMax; ++k) sum += kernel.value(dx * std::sqrt(double(i * i + j * j + k * k)));
+  return sum * std::pow(dx, Dim);
+}
+
+template double latticeSum<2>(const Kernel<2>&, double);
+template double latticeSum<3>(const Kernel<3>&, double);
+
 }  // namespace nami

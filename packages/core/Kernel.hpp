@@ -91,4 +91,12 @@ class Kernel {
   double supportRatio_;
 };
 
+/// sum_k dx^Dim W(|x_k|) over the points x_k of an infinite square (cubic)
+/// lattice of spacing dx through the origin: the summation density of a
+/// lattice particle in units of m / dx^Dim. Not exactly 1 (1.0105 for
+/// Wendland C2 at h = 1.3 dx in 2D), so scenes scale particle masses by it
+/// to make the rest state have exactly the reference density.
+template <int Dim>
+double latticeSum(const Kernel<Dim>& kernel, double dx);
+
 }  // namespace nami

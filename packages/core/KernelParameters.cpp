@@ -9,7 +9,7 @@ void declareKernelParameters(Teuchos::ParameterList& valid)
   auto& list = addSublist(valid, "Kernel", "The SPH smoothing kernel");
   addEnum(list, "Type", "Wendland C2", kernelTypeNames(),
           "Kernel function; Wendland C2 has no pairing instability, cubic and quintic splines are the classics");
-  addNumber(list, "Smoothing Length Ratio", 1.3, 0.8, 4.0, "Smoothing length h over particle spacing dx");
+  addNumber(list, "Smoothing Length Ratio", 1.5, 0.8, 4.0, "Smoothing length h over particle spacing dx");
 }
 
 template <int Dim>

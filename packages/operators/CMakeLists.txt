@@ -1,3 +1,3 @@
 nami_add_package(operators
-  SOURCES SummationDensity.cpp
+  SOURCES SummationDensity.cpp PressurePoisson.cpp Viscosity.cpp PressureGradient.cpp
   DEPENDS Nami::neighbors)

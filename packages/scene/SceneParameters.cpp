@@ -3,18 +3,40 @@
 #include "input/InputValidation.hpp"
 #include "input/ParameterSpec.hpp"
 #include "scene/ParticleBuilder.hpp"
+#include "scene/TankWalls.hpp"
+
+#include <cmath>
 
 namespace nami {
 
 void declareSceneParameters(Teuchos::ParameterList& valid, int dim)
 {
   auto& scene = addSublist(valid, "Scene", "The particles a run starts from");
-  addEnum(scene, "Type", "Block", {"Block"}, "Block: one block of fluid particles on a lattice");
+  addEnum(scene, "Type", "Tank", {"Block", "Tank"},
+          "Block: one block of fluid particles on a lattice; Tank: a water column in an open-topped tank of wall "
+          "particles, with an optional box obstacle");
   addNumber(scene, "Particle Spacing", 0.025, 1e-9, 1e9, "Lattice spacing dx (m): the resolution of the run");
   addNumber(scene, "Reference Density", 1000.0, 1e-9, 1e9, "Rest density rho0 of the fluid (kg/m^3)");
+  addEnum(scene, "Initial Pressure", "Hydrostatic", {"Hydrostatic", "Zero"},
+          "Fluid pressure at t = 0: rho0 |g| (depth below the highest fluid particle), or 0");
   auto& block = addSublist(scene, "Block", "A block of fluid particles (Type = Block)");
   addPoint(block, "Lower Corner", Teuchos::Array<double>(dim, 0.0), dim, "Lower corner of the block (m)");
   addPoint(block, "Upper Corner", Teuchos::Array<double>(dim, 1.0), dim, "Upper corner of the block (m)");
+
+  auto& tank = addSublist(scene, "Tank", "An open-topped tank (Type = Tank); the last axis points up");
+  addPoint(tank, "Inner Lower Corner", Teuchos::Array<double>(dim, 0.0), dim, "Inner corner at the floor (m)");
+  addPoint(tank, "Inner Upper Corner", Teuchos::Array<double>(dim, 1.0), dim,
+           "Opposite inner corner; its last coordinate is the rim height (m)");
+  addInteger(tank, "Wall Layers", 0, 0, 20,
+             "Layers of wall and dummy particles; 0 = as many as fill the kernel support");
+  auto& column = addSublist(scene, "Water Column", "The fluid a Tank starts with");
+  addPoint(column, "Lower Corner", Teuchos::Array<double>(dim, 0.0), dim, "Lower corner of the water column (m)");
+  Teuchos::Array<double> columnTop(dim, 0.5);
+  addPoint(column, "Upper Corner", columnTop, dim, "Upper corner of the water column (m)");
+  auto& obstacle = addSublist(scene, "Obstacle", "A solid box standing in the tank");
+  addBool(obstacle, "Enabled", false, "Whether the tank holds the obstacle");
+  addPoint(obstacle, "Lower Corner", Teuchos::Array<double>(dim, 0.4), dim, "Lower corner of the box (m)");
+  addPoint(obstacle, "Upper Corner", Teuchos::Array<double>(dim, 0.6), dim, "Upper corner of the box (m)");
 }
 
 double particleSpacing(const Teuchos::ParameterList& sceneList) { return sceneList.get<double>("Particle Spacing"); }
@@ -24,30 +46,72 @@ double referenceDensity(const Teuchos::ParameterList& sceneList)
   return sceneList.get<double>("Reference Density");
 }
 
+namespace {
+template <int Dim>
+Point<Dim> pointOf(const Teuchos::ParameterList& list, const std::string& name)
+{
+  const auto values = list.get<Teuchos::Array<double>>(name);
+  Point<Dim> p;
+  for (int a = 0; a < Dim; ++a) p[a] = values[a];
+  return p;
+}
+
+template <int Dim>
+void requireBox(const Point<Dim>& lo, const Point<Dim>& hi, double minWidth, const std::string& path)
+{
+  for (int a = 0; a < Dim; ++a)
+    if (!(hi[a] - lo[a] >= minWidth))
+      throw InputError(path + ": the upper corner must exceed the lower corner by at least one Particle Spacing (" +
+                       std::to_string(minWidth) + ") on every axis; axis " + std::to_string(a) + " has " +
+                       std::to_string(lo[a]) + " and " + std::to_string(hi[a]));
+}
+
+template <int Dim>
+bool inside(const Point<Dim>& p, const Point<Dim>& lo, const Point<Dim>& hi)
+{
+  for (int a = 0; a < Dim; ++a)
+    if (p[a] < lo[a] || p[a] > hi[a]) return false;
+  return true;
+}
+}  // namespace
+
 template <int Dim>
 std::unique_ptr<ParticleSet<Dim>> buildScene(const Teuchos::RCP<const Teuchos::Comm<int>>& comm,
-                                             const Teuchos::ParameterList& sceneList)
+                                             const Teuchos::ParameterList& sceneList, const Kernel<Dim>& kernel)
 {
-  const auto& block = sceneList.sublist("Block");
-  const auto lo = block.get<Teuchos::Array<double>>("Lower Corner");
-  const auto hi = block.get<Teuchos::Array<double>>("Upper Corner");
   const double dx = particleSpacing(sceneList);
-  Point<Dim> lower, upper;
-  for (int a = 0; a < Dim; ++a) {
-    lower[a] = lo[a];
-    upper[a] = hi[a];
-    if (!(hi[a] - lo[a] >= dx))
-      throw InputError("Nami/Scene/Block: the block must be at least one Particle Spacing (" + std::to_string(dx) +
-                       ") wide on axis " + std::to_string(a) + "; got corners " + std::to_string(lo[a]) + " and " +
-                       std::to_string(hi[a]));
+  std::vector<LatticeBox<Dim>> boxes;
+  if (sceneList.get<std::string>("Type") == "Block") {
+    const auto& block = sceneList.sublist("Block");
+    const auto lo = pointOf<Dim>(block, "Lower Corner"), hi = pointOf<Dim>(block, "Upper Corner");
+    requireBox<Dim>(lo, hi, dx, "Nami/Scene/Block");
+    boxes.emplace_back(lo, hi, dx, ParticleKind::Fluid);
+  } else {
+    const auto& tank = sceneList.sublist("Tank");
+    const auto& column = sceneList.sublist("Water Column");
+    const auto tankLo = pointOf<Dim>(tank, "Inner Lower Corner"), tankHi = pointOf<Dim>(tank, "Inner Upper Corner");
+    const auto lo = pointOf<Dim>(column, "Lower Corner"), hi = pointOf<Dim>(column, "Upper Corner");
+    requireBox<Dim>(tankLo, tankHi, dx, "Nami/Scene/Tank");
+    requireBox<Dim>(lo, hi, dx, "Nami/Scene/Water Column");
+    if (!inside<Dim>(lo, tankLo, tankHi) || !inside<Dim>(hi, tankLo, tankHi))
+      throw InputError("Nami/Scene/Water Column: the column must lie inside the tank's inner box");
+    boxes.emplace_back(lo, hi, dx, ParticleKind::Fluid);
+    int layers = tank.get<int>("Wall Layers");
+    if (layers == 0) layers = static_cast<int>(std::ceil(kernel.support() / dx - 1e-9));
+    appendTankWalls<Dim>(boxes, tankLo, tankHi, layers, dx);
+    const auto& obstacle = sceneList.sublist("Obstacle");
+    if (obstacle.get<bool>("Enabled")) {
+      const auto oLo = pointOf<Dim>(obstacle, "Lower Corner"), oHi = pointOf<Dim>(obstacle, "Upper Corner");
+      requireBox<Dim>(oLo, oHi, dx, "Nami/Scene/Obstacle");
+      appendSolidBox<Dim>(boxes, oLo, oHi, dx);
+    }
   }
-  return buildParticles<Dim>(comm, {LatticeBox<Dim>(lower, upper, dx, ParticleKind::Fluid)},
-                             referenceDensity(sceneList));
+  return buildParticles<Dim>(comm, boxes, referenceDensity(sceneList) / latticeSum(kernel, dx));
 }
 
 template std::unique_ptr<ParticleSet<2>> buildScene<2>(const Teuchos::RCP<const Teuchos::Comm<int>>&,
-                                                       const Teuchos::ParameterList&);
+                                                       const Teuchos::ParameterList&, const Kernel<2>&);
 template std::unique_ptr<ParticleSet<3>> buildScene<3>(const Teuchos::RCP<const Teuchos::Comm<int>>&,
-                                                       const Teuchos::ParameterList&);
+                                                       const Teuchos::ParameterList&, const Kernel<3>&);
 
 }  // namespace nami

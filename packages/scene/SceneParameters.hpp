@@ -5,6 +5,7 @@
 #include <Teuchos_ParameterList.hpp>
 #include <Teuchos_RCP.hpp>
 
+#include "core/Kernel.hpp"
 #include "core/ParticleSet.hpp"
 
 namespace nami {
@@ -16,8 +17,10 @@ double particleSpacing(const Teuchos::ParameterList& sceneList);
 double referenceDensity(const Teuchos::ParameterList& sceneList);
 
 /// The particles of a validated "Scene" sublist, each rank holding a share.
+/// The kernel sets the automatic number of wall layers and the particle mass,
+/// rho0 dx^Dim / latticeSum, so that the summation density at rest is rho0.
 template <int Dim>
 std::unique_ptr<ParticleSet<Dim>> buildScene(const Teuchos::RCP<const Teuchos::Comm<int>>& comm,
-                                             const Teuchos::ParameterList& sceneList);
+                                             const Teuchos::ParameterList& sceneList, const Kernel<Dim>& kernel);
 
 }  // namespace nami

@@ -6,6 +6,8 @@
 #include "neighbors/DomainParameters.hpp"
 #include "partition/PartitionParameters.hpp"
 #include "scene/SceneParameters.hpp"
+#include "schemes/SchemeParameters.hpp"
+#include "simulation/RunParameters.hpp"
 
 namespace nami {
 
@@ -35,6 +37,8 @@ Teuchos::RCP<Teuchos::ParameterList> validInput(int dim)
   declareKernelParameters(*valid);
   declareDomainParameters(*valid, dim);
   declarePartitionParameters(*valid);
+  declareSchemeParameters(*valid);
+  declareRunParameters(*valid, dim);
   return valid;
 }
 

@@ -1,18 +1,29 @@
 #include "simulation/Simulation.hpp"
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
+#include <filesystem>
 #include <iomanip>
 #include <ostream>
+#include <sstream>
 
 #include <Teuchos_CommHelpers.hpp>
+#include <Teuchos_TimeMonitor.hpp>
 
 #include "core/KernelParameters.hpp"
 #include "core/PeakMemory.hpp"
 #include "input/InputValidation.hpp"
+#include "io/Checkpoint.hpp"
+#include "io/SnapshotWriter.hpp"
 #include "neighbors/DomainParameters.hpp"
 #include "operators/SummationDensity.hpp"
 #include "scene/SceneParameters.hpp"
+#include "schemes/SchemeParameters.hpp"
+#include "simulation/BlowUpCheck.hpp"
 #include "simulation/ParticleStatistics.hpp"
+#include "simulation/ProbeRecorder.hpp"
+#include "simulation/TimeStepControl.hpp"
 
 namespace nami {
 
@@ -30,19 +41,93 @@ void requireOrderedCorners(const DomainSettings<Dim>& s)
                        std::to_string(a) + " has " + std::to_string(s.lower[a]) + " and " +
                        std::to_string(s.upper[a]));
 }
+
+template <int Dim>
+Point<Dim> gravityOf(const Teuchos::ParameterList& input)
+{
+  const auto g = input.sublist("Physics").get<Teuchos::Array<double>>("Gravity");
+  Point<Dim> p;
+  for (int a = 0; a < Dim; ++a) p[a] = g[a];
+  return p;
+}
+
+template <std::size_t N>
+double length(const std::array<double, N>& p)
+{
+  double s = 0.0;
+  for (double v : p) s += v * v;
+  return std::sqrt(s);
+}
+
+constexpr double fluidKind = static_cast<double>(ParticleKind::Fluid);
+const char* checkpointFile = "checkpoint.h5";
 }  // namespace
 
 template <int Dim>
-Simulation<Dim>::Simulation(const Teuchos::RCP<const Teuchos::Comm<int>>& comm, const Teuchos::ParameterList& input)
+Simulation<Dim>::Simulation(const Teuchos::RCP<const Teuchos::Comm<int>>& comm, const Teuchos::ParameterList& input,
+                            const std::string& restartFile)
     : input_(input),
       kernel_(kernelFromParameters<Dim>(input.sublist("Kernel"), particleSpacing(input.sublist("Scene"))))
 {
   const auto t0 = Clock::now();
   const auto settings = domainSettingsFromParameters<Dim>(input_, kernel_.support());
   requireOrderedCorners(settings);
-  particles_ = buildScene<Dim>(comm, input_.sublist("Scene"));
+  CheckpointState state;
+  if (restartFile.empty()) {
+    particles_ = buildScene<Dim>(comm, input_.sublist("Scene"), kernel_);
+  } else {
+    particles_ = readCheckpoint<Dim>(restartFile, comm, state);
+    restarted_ = true;
+    time_ = state.time;
+    step_ = state.step;
+  }
   domain_ = std::make_unique<ParticleDomain<Dim>>(*particles_, settings);
   domain_->rebuild();
+
+  const auto& schemeList = input_.sublist("Scheme");
+  if (schemeName(schemeList) != "None") {
+    const Point<Dim> gravity = gravityOf<Dim>(input_);
+    const double g = length(gravity);
+    const double rho0 = referenceDensity(input_.sublist("Scene"));
+    const auto& probesList = input_.sublist("Probes");
+    referenceHeight_ = restarted_ ? state.scalars.at("reference height") : probesList.get<double>("Reference Height");
+    if (referenceHeight_ == 0.0) referenceHeight_ = fluidHeight();
+    referenceVelocity_ = std::sqrt(2.0 * g * referenceHeight_);
+
+    ProjectionSettings<Dim> ps;
+    ps.poisson.referenceDensity = rho0;
+    ps.poisson.densityRelaxation = schemeList.get<double>("Density Relaxation");
+    ps.poisson.etaSquaredFactor = schemeList.get<double>("Eta Squared Factor");
+    ps.poisson.surfaceDensityRatio = schemeList.get<double>("Surface Density Ratio");
+    ps.poisson.gravity = gravity;
+    ps.kinematicViscosity = input_.sublist("Physics").get<double>("Kinematic Viscosity");
+    projection_ = std::make_unique<ProjectionStep<Dim>>(*particles_, *domain_, kernel_, ps,
+                                                        makePressureSolver<Dim>(schemeList));
+    if (!restarted_ && input_.sublist("Scene").get<std::string>("Initial Pressure") == "Hydrostatic")
+      setHydrostaticPressure(g);
+    projection_->initialize();
+
+    // Only now, with the whole input valid and the scene built, is anything written.
+    const auto& output = input_.sublist("Output");
+    outputDirectory_ = output.get<std::string>("Directory");
+    if (comm->getRank() == 0) std::filesystem::create_directories(outputDirectory_);
+    comm->barrier();
+    probes_ = std::make_unique<ProbeRecorder<Dim>>(probesList, outputDirectory_, particleSpacing(input_.sublist("Scene")),
+                                                   rho0, g, referenceHeight_, comm, restarted_ ? time_ : -1.0);
+    if (output.get<double>("Snapshot Interval") > 0.0) {
+      const auto names = output.get<Teuchos::Array<std::string>>("Snapshot Fields");
+      try {
+        snapshots_ = std::make_unique<SnapshotWriter<Dim>>(outputDirectory_, "snapshot",
+                                                           std::vector<std::string>(names.begin(), names.end()));
+      } catch (const std::invalid_argument& e) {
+        throw InputError("parameter 'Nami/Output/Snapshot Fields': " + std::string(e.what()));
+      }
+      if (restarted_) {
+        snapshots_->resumeAfter(time_);
+        nextSnapshot_ = state.scalars.at("next snapshot");
+      }
+    }
+  }
   setupSeconds_ = secondsSince(t0);
 }
 
@@ -50,7 +135,159 @@ template <int Dim>
 Simulation<Dim>::~Simulation() = default;
 
 template <int Dim>
+double Simulation<Dim>::fluidHeight() const
+{
+  const ConstFieldView x = particles_->field(fields::position);
+  const ConstFieldView kind = particles_->field(fields::kind);
+  double lo = 1e300, hi = -1e300;
+  for (int i = 0; i < particles_->numOwned(); ++i)
+    if (kind(i) == fluidKind) {
+      lo = std::min(lo, x(i, Dim - 1));
+      hi = std::max(hi, x(i, Dim - 1));
+    }
+  double gLo = 0.0, gHi = 0.0;
+  Teuchos::reduceAll(*particles_->comm(), Teuchos::REDUCE_MIN, lo, Teuchos::outArg(gLo));
+  Teuchos::reduceAll(*particles_->comm(), Teuchos::REDUCE_MAX, hi, Teuchos::outArg(gHi));
+  return gHi - gLo + particleSpacing(input_.sublist("Scene"));
+}
+
+template <int Dim>
+void Simulation<Dim>::setHydrostaticPressure(double gravity)
+{
+  const ConstFieldView x = std::as_const(*particles_).field(fields::position);
+  const ConstFieldView kind = std::as_const(*particles_).field(fields::kind);
+  const FieldView p = particles_->field(fields::pressure);
+  double top = -1e300, globalTop = 0.0;
+  for (int i = 0; i < particles_->numOwned(); ++i)
+    if (kind(i) == fluidKind) top = std::max(top, x(i, Dim - 1));
+  Teuchos::reduceAll(*particles_->comm(), Teuchos::REDUCE_MAX, top, Teuchos::outArg(globalTop));
+  globalTop += 0.5 * particleSpacing(input_.sublist("Scene"));
+  const double rho0 = referenceDensity(input_.sublist("Scene"));
+  for (int i = 0; i < particles_->numOwned(); ++i)
+    if (kind(i) == fluidKind) p(i) = rho0 * gravity * std::max(0.0, globalTop - x(i, Dim - 1));
+  domain_->updateGhosts({fields::pressure});
+}
+
+template <int Dim>
+double Simulation<Dim>::maxFluidSpeed() const
+{
+  const ConstFieldView u = particles_->field(fields::velocity);
+  const ConstFieldView kind = particles_->field(fields::kind);
+  double max2 = 0.0;
+  for (int i = 0; i < particles_->numOwned(); ++i) {
+    if (kind(i) != fluidKind) continue;
+    double s2 = 0.0;
+    for (int a = 0; a < Dim; ++a) s2 += u(i, a) * u(i, a);
+    if (s2 > max2) max2 = s2;  // NaN speeds are left to the blow-up check
+  }
+  double global = 0.0;
+  Teuchos::reduceAll(*particles_->comm(), Teuchos::REDUCE_MAX, max2, Teuchos::outArg(global));
+  return std::sqrt(global);
+}
+
+template <int Dim>
 void Simulation<Dim>::run(std::ostream& log)
+{
+  if (projection_) timeLoop(log);
+  else reportParticleBlock(log);
+}
+
+template <int Dim>
+void Simulation<Dim>::writeCheckpoint()
+{
+  CheckpointState state;
+  state.time = time_;
+  state.step = step_;
+  state.scalars["reference height"] = referenceHeight_;
+  state.scalars["next snapshot"] = nextSnapshot_;
+  nami::writeCheckpoint(outputDirectory_ + "/" + checkpointFile, *particles_, state);
+  // A restart begins with a fresh neighbour list; so does the run itself, so
+  // that both continue with the same lists and the same bits.
+  domain_->rebuild();
+}
+
+template <int Dim>
+void Simulation<Dim>::timeLoop(std::ostream& log)
+{
+  const auto& comm = *particles_->comm();
+  const bool root = comm.getRank() == 0;
+  const auto& timeList = input_.sublist("Time");
+  const auto& output = input_.sublist("Output");
+  const double endTime = timeList.get<double>("End Time");
+  const int maxSteps = timeList.get<int>("Maximum Steps");
+  const double snapshotInterval = output.get<double>("Snapshot Interval");
+  const int checkpointInterval = output.get<int>("Checkpoint Interval");
+  const int progressInterval = output.get<int>("Progress Interval");
+  const double g = length(gravityOf<Dim>(input_));
+  const double nu = input_.sublist("Physics").get<double>("Kinematic Viscosity");
+  const double rho0 = referenceDensity(input_.sublist("Scene"));
+  const TimeStepControl control = TimeStepControl::fromParameters(timeList, referenceVelocity_);
+  const auto& stability = input_.sublist("Stability");
+  const BlowUpBounds bounds{stability.get<double>("Maximum Speed Ratio") * referenceVelocity_,
+                            stability.get<double>("Maximum Density Ratio") * rho0};
+  const double particles = static_cast<double>(particles_->numGlobal());
+
+  if (!restarted_) {
+    probes_->sample(*particles_, kernel_, time_);
+    if (snapshots_) {
+      snapshots_->write(*particles_, time_, step_);
+      nextSnapshot_ = snapshotInterval;
+    }
+  }
+  if (root)
+    log << "Nami " << projection_->solver().name() << ", " << Dim << "D, " << comm.getSize() << " rank(s), "
+        << particles_->numGlobal() << " particles, dx " << particleSpacing(input_.sublist("Scene")) << " m, from t = "
+        << time_ << " s to " << endTime << " s (U_ref " << referenceVelocity_ << " m/s, H " << referenceHeight_
+        << " m)\n";
+
+  const auto t0 = Clock::now();
+  const long firstStep = step_;
+  const double startTime = time_;
+  while (time_ < endTime * (1.0 - 1e-12) && (maxSteps == 0 || step_ - firstStep < maxSteps)) {
+    double dt = control.timeStep(kernel_.smoothingLength(), maxFluidSpeed(), nu, g);
+    // Spread the remainder over whole steps instead of ending on a sliver.
+    const double remaining = endTime - time_;
+    if (dt >= remaining) dt = remaining;
+    else if (dt > 0.5 * remaining) dt = 0.5 * remaining;
+    const StepReport report = projection_->advance(dt);
+    time_ += dt;
+    ++step_;
+    totals_.steps++;
+    totals_.particleSteps += particles;
+    totals_.solverIterations += report.pressure.iterations;
+    totals_.maxSolverIterations = std::max(totals_.maxSolverIterations, report.pressure.iterations);
+
+    const BlowUp blowUp = checkForBlowUp(*particles_, bounds);
+    if (blowUp.found) {
+      if (snapshots_) snapshots_->write(*particles_, time_, step_);
+      std::ostringstream os;
+      os << "blow-up at step " << step_ << ", t = " << time_ << " s: particle " << blowUp.id << ", " << blowUp.reason
+         << (snapshots_ ? "; final snapshot written to " + snapshots_->snapshotPath(step_) : std::string());
+      throw BlowUpError(os.str());
+    }
+    probes_->sample(*particles_, kernel_, time_);
+    if (snapshots_ && time_ >= nextSnapshot_ * (1.0 - 1e-12)) {
+      snapshots_->write(*particles_, time_, step_);
+      while (nextSnapshot_ <= time_ * (1.0 + 1e-12)) nextSnapshot_ += snapshotInterval;
+    }
+    if (checkpointInterval > 0 && step_ % checkpointInterval == 0) writeCheckpoint();
+    if (root && step_ % progressInterval == 0) {
+      const double wall = secondsSince(t0);
+      const double rate = totals_.particleSteps / wall;
+      const double eta = wall * (endTime - time_) / std::max(time_ - startTime, 1e-300);
+      log << "step " << step_ << "  t " << std::setprecision(5) << time_ << " / " << endTime << " s  dt "
+          << std::setprecision(3) << dt << "  " << rate << " particle-steps/s  ETA " << std::setprecision(3) << eta << " s";
+      if (report.pressure.residual > 0.0) log << "  solver " << report.pressure.iterations << " its";
+      log << std::endl;
+    }
+  }
+  totals_.wallSeconds = secondsSince(t0);
+  totals_.simulatedTime = time_ - startTime;
+  printSummary(log);
+}
+
+template <int Dim>
+void Simulation<Dim>::reportParticleBlock(std::ostream& log)
 {
   const auto& comm = *particles_->comm();
   const bool root = comm.getRank() == 0;
@@ -82,6 +319,35 @@ void Simulation<Dim>::run(std::ostream& log)
       << "\n";
   log << "  time: set-up (scene + first rebuild) " << setupSeconds_ << " s, density pass " << densitySeconds
       << " s; peak memory " << rssAll / static_cast<double>(n) << " bytes/particle (all ranks' RSS)\n";
+}
+
+template <int Dim>
+void Simulation<Dim>::printSummary(std::ostream& log)
+{
+  const auto& comm = *particles_->comm();
+  double rss = static_cast<double>(peakResidentBytes()), rssAll = 0.0;
+  Teuchos::reduceAll(comm, Teuchos::REDUCE_SUM, rss, Teuchos::outArg(rssAll));
+  const double n = static_cast<double>(particles_->numGlobal());
+  if (comm.getRank() == 0) {
+    log << std::setprecision(4);
+    log << "Nami run summary: " << projection_->solver().name() << ", " << Dim << "D, " << comm.getSize()
+        << " rank(s)\n";
+    log << "  particles " << particles_->numGlobal() << ", steps " << totals_.steps << ", simulated time "
+        << totals_.simulatedTime << " s, wall time " << totals_.wallSeconds << " s (set-up " << setupSeconds_ << " s)\n";
+    log << "  particle-steps/s " << totals_.particleSteps / totals_.wallSeconds << ", wall time per step "
+        << totals_.wallSeconds / std::max<long>(totals_.steps, 1) << " s\n";
+    log << "  peak memory " << rssAll / n << " bytes/particle (sum of ranks' peak RSS over particles)\n";
+    log << "  neighbour-list rebuilds " << domain_->counters().rebuilds << ", particles removed (left the domain) "
+        << domain_->counters().removed << "\n";
+    if (totals_.solverIterations > 0 && projection_->solver().name() == "ISPH")
+      log << "  pressure solver iterations: mean " << double(totals_.solverIterations) / totals_.steps << ", max "
+          << totals_.maxSolverIterations << "\n";
+    log << "  output in " << outputDirectory_ << "/";
+    for (const auto& f : probes_->files()) log << " " << f;
+    if (snapshots_) log << " " << std::filesystem::path(snapshots_->indexPath()).filename().string() << " (ParaView)";
+    log << "\n";
+  }
+  Teuchos::TimeMonitor::summarize(log, false, true, false);
 }
 
 NAMI_INSTANTIATE_FOR_DIMENSIONS(Simulation)

@@ -1,11 +1,13 @@
 #pragma once
 // One run of Nami, assembled from a validated input: the scene's particles,
-// the kernel and the distributed domain, then the run itself.
+// the kernel, the distributed domain and, when a scheme is chosen, the time
+// loop with its probes and output. Only what the input uses is built.
 //
-//   Simulation<2> sim(comm, *input);
+//   Simulation<2> sim(comm, *input);          // or (comm, *input, "run/checkpoint.h5")
 //   sim.run(std::cout);
 #include <iosfwd>
 #include <memory>
+#include <string>
 
 #include <Teuchos_ParameterList.hpp>
 #include <Teuchos_RCP.hpp>
@@ -17,25 +19,66 @@
 namespace nami {
 
 template <int Dim>
+class ProjectionStep;
+template <int Dim>
+class ProbeRecorder;
+template <int Dim>
+class SnapshotWriter;
+
+struct RunTotals {
+  long steps = 0;
+  double simulatedTime = 0.0;
+  double wallSeconds = 0.0;
+  double particleSteps = 0.0;
+  long solverIterations = 0;
+  int maxSolverIterations = 0;
+};
+
+template <int Dim>
 class Simulation {
  public:
-  /// Builds only what the input uses; collective.
-  Simulation(const Teuchos::RCP<const Teuchos::Comm<int>>& comm, const Teuchos::ParameterList& input);
+  /// Builds the scene, or restores it from a checkpoint written by an earlier
+  /// run of the same deck (any rank count). Collective.
+  Simulation(const Teuchos::RCP<const Teuchos::Comm<int>>& comm, const Teuchos::ParameterList& input,
+             const std::string& restartFile = "");
   ~Simulation();
 
-  /// Runs and reports on `log` (rank 0 writes, the others stay silent).
+  /// Runs to the end time and reports on `log` (rank 0 writes). Throws
+  /// BlowUpError, after writing a final snapshot, when the run blows up.
   void run(std::ostream& log);
 
   ParticleSet<Dim>& particles() { return *particles_; }
   ParticleDomain<Dim>& domain() { return *domain_; }
   const Kernel<Dim>& kernel() const { return kernel_; }
+  double time() const { return time_; }
+  long step() const { return step_; }
+  const RunTotals& totals() const { return totals_; }
 
  private:
+  void reportParticleBlock(std::ostream& log);
+  void timeLoop(std::ostream& log);
+  void writeCheckpoint();
+  void printSummary(std::ostream& log);
+  double fluidHeight() const;
+  double maxFluidSpeed() const;
+  void setHydrostaticPressure(double gravity);
+
   Teuchos::ParameterList input_;
-  std::unique_ptr<ParticleSet<Dim>> particles_;
   Kernel<Dim> kernel_;
+  std::unique_ptr<ParticleSet<Dim>> particles_;
   std::unique_ptr<ParticleDomain<Dim>> domain_;
+  std::unique_ptr<ProjectionStep<Dim>> projection_;
+  std::unique_ptr<ProbeRecorder<Dim>> probes_;
+  std::unique_ptr<SnapshotWriter<Dim>> snapshots_;
+  std::string outputDirectory_;
+  double referenceHeight_ = 0.0;
+  double referenceVelocity_ = 0.0;
+  double time_ = 0.0;
+  long step_ = 0;
+  double nextSnapshot_ = 0.0;
+  bool restarted_ = false;
   double setupSeconds_ = 0.0;
+  RunTotals totals_;
 };
 
 }  // namespace nami

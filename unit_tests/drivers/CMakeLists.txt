@@ -23,8 +23,8 @@ string(REPLACE ";" " " mpiexec_flags "${NAMI_MPIEXEC_FLAGS}")
 foreach(dim 2 3)
   add_test(NAME driver_print_defaults_runs_${dim}d
     COMMAND bash -c "set -eo pipefail; '$<TARGET_FILE:nami>' --print-defaults ${dim} > defaults_${dim}d.xml; \
-${MPIEXEC_EXECUTABLE} -np 2 ${mpiexec_flags} '$<TARGET_FILE:nami>' defaults_${dim}d.xml | tee run_${dim}d.log; \
-grep -q '${dim}D, 2 rank' run_${dim}d.log"
+${MPIEXEC_EXECUTABLE} -np 2 ${mpiexec_flags} '$<TARGET_FILE:nami>' defaults_${dim}d.xml --set 'Time/End Time=0.005' --set 'Output/Directory=defaults_${dim}d' | tee run_${dim}d.log; \
+grep -q 'Nami run summary: EISPH, ${dim}D, 2 rank' run_${dim}d.log"
     WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
   set_tests_properties(driver_print_defaults_runs_${dim}d PROPERTIES LABELS "driver" PROCESSORS 2)
 endforeach()

@@ -1,0 +1,30 @@
+#include "operators/PressureGradient.hpp"
+
+namespace nami {
+
+template <int Dim>
+void applyPressureCorrection(ParticleSet<Dim>& particles, const NeighborLoop<Dim>& loop, double dt)
+{
+  const int n = particles.numOwned();
+  const ConstFieldView kind = particles.field(fields::kind);
+  const ConstFieldView mass = particles.field(fields::mass);
+  const ConstFieldView rho = particles.field(fields::density);
+  const ConstFieldView p = particles.field(fields::pressure);
+  const FieldView u = particles.field(fields::velocity);
+  const double fluid = static_cast<double>(ParticleKind::Fluid);
+  for (int i = 0; i < n; ++i) {
+    if (kind(i) != fluid) continue;
+    const double pi = p(i) / (rho(i) * rho(i));
+    double grad[Dim] = {};
+    loop.forEachPair(i, [&](int j, const double* rij, double, double F) {
+      const double c = mass(j) * (pi + p(j) / (rho(j) * rho(j))) * F;
+      for (int a = 0; a < Dim; ++a) grad[a] += c * rij[a];
+    });
+    for (int a = 0; a < Dim; ++a) u(i, a) -= dt * grad[a];  // seed eq. (6)-(7)
+  }
+}
+
+template void applyPressureCorrection<2>(ParticleSet<2>&, const NeighborLoop<2>&, double);
+template void applyPressureCorrection<3>(ParticleSet<3>&, const NeighborLoop<3>&, double);
+
+}  // namespace nami

@@ -1,0 +1,83 @@
+#pragma once
+// The pressure Poisson equation of the seed, eq. (9)-(13), row by row. One
+// implementation serves both schemes: ISPH puts the rows in a matrix, EISPH
+// applies them explicitly with the previous pressure (eq. 14). Nothing here is
+// stored per pair, so the explicit scheme never holds a matrix.
+//
+// Rows, for owned particle i:
+//   fluid    sum_j A_ij (P_i - P_j) = B_i                         (eq. 10)
+//            A_ij = m_j (2/rho0) r_ij.grad W_ij / (r_ij^2 + eta^2)  (eq. 12)
+//            B_i  = rho0/dt div u*_i + alpha (rho0 - rho_i)/dt^2    (eq. 13)
+//   surface  P_i = 0  (fluid with rho_i < beta rho0: the free surface)
+//   boundary P_b = sum_f w_bf P_f + c_b, Adami et al. (2012) eq. (27):
+//            w_bf = W_bf / sum_f W_bf,  c_b = g.sum_f rho_f (x_b - x_f) W_bf / sum_f W_bf
+#include <vector>
+
+#include "core/ParticleSet.hpp"
+#include "operators/NeighborLoop.hpp"
+
+namespace nami {
+
+enum class PressureRow : unsigned char { Fluid, Surface, Boundary };
+
+template <int Dim>
+struct PressurePoissonSettings {
+  double referenceDensity = 1000.0;  ///< rho0
+  double densityRelaxation = 0.0;    ///< alpha of eq. (9)
+  double etaSquaredFactor = 0.01;    ///< eta^2 = factor * h^2
+  double surfaceDensityRatio = 0.95; ///< beta: fluid with rho < beta rho0 is surface
+  Point<Dim> gravity{};
+};
+
+template <int Dim>
+class PressurePoisson {
+ public:
+  PressurePoisson(const PressurePoissonSettings<Dim>& settings, const Kernel<Dim>& kernel);
+
+  /// Classifies the owned rows and computes B_i and c_b for this step. Needs
+  /// the fields position, mass, kind, density and velocity (the predicted u*)
+  /// valid on ghosts too.
+  void prepare(ParticleSet<Dim>& particles, const NeighborList<Dim>& list, double dt);
+
+  int numRows() const { return static_cast<int>(rows_.size()); }
+  PressureRow row(int i) const { return rows_[i]; }
+  /// B_i of a fluid row, c_b of a boundary row.
+  double source(int i) const { return source_[i]; }
+  const PressurePoissonSettings<Dim>& settings() const { return settings_; }
+
+  /// Calls visit(j, A_ij) for the neighbours of fluid row i.
+  template <class Visit>
+  void forEachFluidCoefficient(int i, Visit&& visit) const
+  {
+    loop_->forEachPair(i, [&](int j, const double*, double r, double F) {
+      const double r2 = r * r;
+      visit(j, mass_(j) * twoOverRho0_ * F * r2 / (r2 + eta2_));
+    });
+  }
+
+  /// Calls visit(j, w_bj) for the fluid neighbours of boundary row b.
+  template <class Visit>
+  void forEachBoundaryWeight(int b, Visit&& visit) const
+  {
+    const double inverse = boundaryInverseNorm_[b];
+    loop_->forEachPairWithValue(b, [&](int j, const double*, double, double, double W) {
+      if (kind_(j) == fluidKind) visit(j, W * inverse);
+    });
+  }
+
+ private:
+  static constexpr double fluidKind = static_cast<double>(ParticleKind::Fluid);
+
+  PressurePoissonSettings<Dim> settings_;
+  const Kernel<Dim>& kernel_;
+  double twoOverRho0_;
+  double eta2_;
+  std::vector<PressureRow> rows_;
+  std::vector<double> source_;
+  std::vector<double> boundaryInverseNorm_;
+  std::unique_ptr<NeighborLoop<Dim>> loop_;
+  ConstFieldView mass_;
+  ConstFieldView kind_;
+};
+
+}  // namespace nami

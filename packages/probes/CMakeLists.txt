@@ -1,0 +1,3 @@
+nami_add_package(probes
+  SOURCES ProbeContributions.cpp PressureProbes.cpp WaterLevelGauges.cpp ProbeSeries.cpp
+  DEPENDS Nami::core)

@@ -1,0 +1,112 @@
+#include "probes/WaterLevelGauges.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include <Teuchos_Comm.hpp>
+
+#include "probes/ProbeContributions.hpp"
+
+namespace nami {
+
+namespace {
+constexpr double surfaceColour = 0.5;
+
+// C(z) on the gauge's line from its records, summed in their (ID) order.
+template <int Dim>
+double colour(const ProbeContributions& c, int begin, int end, const std::array<double, Dim - 1>& horizontal, double z,
+              const Kernel<Dim>& kernel)
+{
+  const double support2 = kernel.support() * kernel.support();
+  double sum = 0.0;
+  for (int k = begin; k < end; ++k) {
+    const double* v = c.values(k);  // x_f (Dim), V_f
+    double r2 = (z - v[Dim - 1]) * (z - v[Dim - 1]);
+    for (int a = 0; a < Dim - 1; ++a) r2 += (horizontal[a] - v[a]) * (horizontal[a] - v[a]);
+    if (r2 < support2) sum += v[Dim] * kernel.value(std::sqrt(r2));
+  }
+  return sum;
+}
+}  // namespace
+
+template <int Dim>
+WaterLevelGauges<Dim>::WaterLevelGauges(std::vector<WaterLevelGauge<Dim>> gauges) : gauges_(std::move(gauges))
+{
+  for (const auto& g : gauges_)
+    if (!(g.top > g.bottom)) throw std::invalid_argument("water-level gauge \"" + g.name + "\": needs top > bottom");
+}
+
+template <int Dim>
+std::vector<std::string> WaterLevelGauges<Dim>::names() const
+{
+  std::vector<std::string> out;
+  for (const auto& g : gauges_) out.push_back(g.name);
+  return out;
+}
+
+template <int Dim>
+std::vector<double> WaterLevelGauges<Dim>::measure(const ParticleSet<Dim>& particles, const Kernel<Dim>& kernel) const
+{
+  const ConstFieldView x = particles.field(fields::position);
+  const ConstFieldView kind = particles.field(fields::kind);
+  const ConstFieldView m = particles.field(fields::mass);
+  const ConstFieldView rho = particles.field(fields::density);
+  const double support = kernel.support();
+  const int numGauges = static_cast<int>(gauges_.size());
+
+  // Only particles within the support of the line segment can contribute.
+  ProbeContributions contributions(Dim + 1);  // x_f, V_f
+  for (int i = 0; i < particles.numOwned(); ++i) {
+    if (kind(i) != static_cast<double>(ParticleKind::Fluid)) continue;
+    for (int g = 0; g < numGauges; ++g) {
+      const auto& gauge = gauges_[g];
+      const double z = x(i, Dim - 1);
+      if (z <= gauge.bottom - support || z >= gauge.top + support) continue;
+      double r2 = 0.0;
+      for (int a = 0; a < Dim - 1; ++a) r2 += (gauge.horizontal[a] - x(i, a)) * (gauge.horizontal[a] - x(i, a));
+      if (r2 >= support * support) continue;
+      double record[Dim + 1];
+      for (int a = 0; a < Dim; ++a) record[a] = x(i, a);
+      record[Dim] = m(i) / rho(i);
+      contributions.add(g, particles.id(i), record);
+    }
+  }
+  contributions.gatherToRoot(*particles.comm());
+
+  std::vector<double> depths(numGauges, 0.0);
+  if (particles.comm()->getRank() == 0) {
+    const double step = 0.25 * kernel.smoothingLength();
+    for (int g = 0; g < numGauges; ++g) {
+      const auto& gauge = gauges_[g];
+      const int begin = contributions.begin(g), end = contributions.end(g);
+      if (begin == end) continue;
+      // Samples bottom + k step below top, then top itself. Searched from the
+      // top down: the first wet sample met is the highest one.
+      const long long last = static_cast<long long>(std::ceil((gauge.top - gauge.bottom) / step));
+      auto height = [&](long long k) {
+        return k >= last ? gauge.top : std::min(gauge.bottom + static_cast<double>(k) * step, gauge.top);
+      };
+      double above = 0.0;  // C at the sample above the current one
+      for (long long k = last; k >= 0; --k) {
+        const double z = height(k);
+        const double c = colour<Dim>(contributions, begin, end, gauge.horizontal, z, kernel);
+        if (c >= surfaceColour) {
+          double level = z;
+          if (k < last) level += (c - surfaceColour) / (c - above) * (height(k + 1) - z);
+          depths[g] = level - gauge.bottom;
+          break;
+        }
+        above = c;
+      }
+    }
+  }
+  broadcastFromRoot(*particles.comm(), depths);
+  return depths;
+}
+
+template struct WaterLevelGauge<2>;
+template struct WaterLevelGauge<3>;
+NAMI_INSTANTIATE_FOR_DIMENSIONS(WaterLevelGauges)
+
+}  // namespace nami

@@ -1,0 +1,55 @@
+#include "schemes/EisphSolver.hpp"
+
+#include <algorithm>
+
+namespace nami {
+
+template <int Dim>
+void applyBoundaryPressure(ParticleSet<Dim>& particles, ParticleDomain<Dim>& domain, const PressurePoisson<Dim>& rows)
+{
+  const FieldView p = particles.field(fields::pressure);
+  for (int b = 0; b < rows.numRows(); ++b) {
+    if (rows.row(b) != PressureRow::Boundary) continue;
+    double value = rows.source(b);
+    rows.forEachBoundaryWeight(b, [&](int f, double w) { value += w * p(f); });
+    p(b) = value;
+  }
+  domain.updateGhosts({fields::pressure});
+}
+
+template <int Dim>
+PressureSolveStats EisphSolver<Dim>::solve(ParticleSet<Dim>& particles, ParticleDomain<Dim>& domain,
+                                           const PressurePoisson<Dim>& rows, bool)
+{
+  const int n = rows.numRows();
+  for (int sweep = 0; sweep < sweeps_; ++sweep) {
+    const FieldView p = particles.field(fields::pressure);
+    next_.resize(n);
+    for (int i = 0; i < n; ++i) {
+      switch (rows.row(i)) {
+        case PressureRow::Fluid: {
+          double sumA = 0.0, sumAP = 0.0;
+          rows.forEachFluidCoefficient(i, [&](int j, double a) {
+            sumA += a;
+            sumAP += a * p(j);
+          });
+          double value = sumA != 0.0 ? (rows.source(i) + sumAP) / sumA : 0.0;  // seed eq. (14)
+          next_[i] = clampNegative_ ? std::max(value, 0.0) : value;
+          break;
+        }
+        case PressureRow::Surface: next_[i] = 0.0; break;
+        case PressureRow::Boundary: next_[i] = p(i); break;
+      }
+    }
+    for (int i = 0; i < n; ++i) p(i) = next_[i];
+    domain.updateGhosts({fields::pressure});
+    applyBoundaryPressure(particles, domain, rows);
+  }
+  return PressureSolveStats{sweeps_, 0.0};
+}
+
+template void applyBoundaryPressure<2>(ParticleSet<2>&, ParticleDomain<2>&, const PressurePoisson<2>&);
+template void applyBoundaryPressure<3>(ParticleSet<3>&, ParticleDomain<3>&, const PressurePoisson<3>&);
+NAMI_INSTANTIATE_FOR_DIMENSIONS(EisphSolver)
+
+}  // namespace nami

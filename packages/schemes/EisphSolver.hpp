@@ -1,0 +1,29 @@
+#pragma once
+// EISPH: the fully explicit pressure of the seed, eq. (14), after Barcarolo
+// et al. (2014): P_i^{n+1} = (B_i + sum_j A_ij P_j^n) / sum_j A_ij, one
+// Jacobi sweep from the previous pressure. No matrix and no Krylov vectors
+// exist; `sweeps` > 1 repeats the sweep (a research knob, default 1).
+#include "schemes/PressureSolver.hpp"
+
+namespace nami {
+
+template <int Dim>
+class EisphSolver : public PressureSolver<Dim> {
+ public:
+  EisphSolver(int sweeps, bool clampNegative) : sweeps_(sweeps), clampNegative_(clampNegative) {}
+  std::string name() const override { return "EISPH"; }
+  PressureSolveStats solve(ParticleSet<Dim>& particles, ParticleDomain<Dim>& domain, const PressurePoisson<Dim>& rows,
+                           bool patternChanged) override;
+
+ private:
+  int sweeps_;
+  bool clampNegative_;
+  std::vector<double> next_;
+};
+
+/// Boundary rows P_b = sum_f w_bf P_f + c_b from the current fluid pressure
+/// (ghosts must be fresh); refreshes the ghosts afterwards.
+template <int Dim>
+void applyBoundaryPressure(ParticleSet<Dim>& particles, ParticleDomain<Dim>& domain, const PressurePoisson<Dim>& rows);
+
+}  // namespace nami

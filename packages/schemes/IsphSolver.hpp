@@ -1,0 +1,37 @@
+#pragma once
+// ISPH: the semi-implicit pressure of the seed, eq. (11), solved for
+// P^{n+1} as one sparse system: a Tpetra::CrsMatrix whose column map is the
+// ghost overlap map, a Belos solver from Belos::SolverFactory and an Ifpack2
+// preconditioner from Ifpack2::Factory. The "Linear Solver" and
+// "Preconditioner" sublists pass Trilinos' own parameter names straight
+// through. The graph and the preconditioner's symbolic set-up are rebuilt
+// only when the neighbour lists were.
+#include <memory>
+
+#include <Teuchos_ParameterList.hpp>
+
+#include "schemes/PressureSolver.hpp"
+
+namespace nami {
+
+template <int Dim>
+class IsphSolver : public PressureSolver<Dim> {
+ public:
+  /// linearSolver: "Type" (a Belos solver name) plus Belos parameters;
+  /// preconditioner: "Type" (an Ifpack2 name, or "None") plus Ifpack2 parameters.
+  IsphSolver(const Teuchos::ParameterList& linearSolver, const Teuchos::ParameterList& preconditioner,
+             bool clampNegative);
+  ~IsphSolver() override;
+  std::string name() const override { return "ISPH"; }
+  PressureSolveStats solve(ParticleSet<Dim>& particles, ParticleDomain<Dim>& domain, const PressurePoisson<Dim>& rows,
+                           bool patternChanged) override;
+  /// Bytes held by the matrix, its graph and the solver's vectors on this rank (estimate).
+  std::size_t bytes() const;
+
+ private:
+  struct Trilinos;
+  std::unique_ptr<Trilinos> t_;
+  bool clampNegative_;
+};
+
+}  // namespace nami

@@ -1,0 +1,126 @@
+#include "schemes/ProjectionStep.hpp"
+
+#include <Teuchos_TimeMonitor.hpp>
+
+#include "operators/NeighborLoop.hpp"
+#include "operators/PressureGradient.hpp"
+#include "operators/SummationDensity.hpp"
+#include "operators/Viscosity.hpp"
+#include "schemes/EisphSolver.hpp"
+
+namespace nami {
+
+namespace {
+Teuchos::Time& timer(const char* phase) { return *Teuchos::TimeMonitor::getNewTimer(phase); }
+constexpr double fluidKind = static_cast<double>(ParticleKind::Fluid);
+}  // namespace
+
+template <int Dim>
+ProjectionStep<Dim>::ProjectionStep(ParticleSet<Dim>& particles, ParticleDomain<Dim>& domain,
+                                    const Kernel<Dim>& kernel, const ProjectionSettings<Dim>& settings,
+                                    std::unique_ptr<PressureSolver<Dim>> solver)
+    : particles_(particles),
+      domain_(domain),
+      kernel_(kernel),
+      settings_(settings),
+      poisson_(settings.poisson, kernel),
+      solver_(std::move(solver))
+{
+  particles_.addField(fields::velocity, Dim);
+  particles_.addField(fields::pressure);
+  particles_.addField(fields::density);
+}
+
+template <int Dim>
+bool ProjectionStep<Dim>::refreshNeighbours()
+{
+  Teuchos::TimeMonitor t(timer("Nami: neighbours (rebuild or ghost refresh)"));
+  if (domain_.needsRebuild()) {
+    domain_.rebuild();
+    return true;
+  }
+  domain_.updateGhosts({fields::position, fields::velocity, fields::pressure});
+  return false;
+}
+
+template <int Dim>
+void ProjectionStep<Dim>::computeDensity()
+{
+  Teuchos::TimeMonitor t(timer("Nami: density"));
+  computeSummationDensity(particles_, domain_.neighbors(), kernel_);
+  const ConstFieldView kind = std::as_const(particles_).field(fields::kind);
+  const FieldView rho = particles_.field(fields::density);
+  for (int i = 0; i < particles_.numOwned(); ++i)
+    if (kind(i) != fluidKind) rho(i) = settings_.poisson.referenceDensity;
+  domain_.updateGhosts({fields::density});
+}
+
+template <int Dim>
+void ProjectionStep<Dim>::initialize()
+{
+  computeDensity();
+  const double anyStep = 1.0;  // boundary rows do not depend on dt
+  poisson_.prepare(particles_, domain_.neighbors(), anyStep);
+  applyBoundaryPressure(particles_, domain_, poisson_);
+}
+
+template <int Dim>
+void ProjectionStep<Dim>::predictVelocity(double dt)
+{
+  Teuchos::TimeMonitor t(timer("Nami: predictor (gravity, viscosity)"));
+  // Viscosity first, from u^n on owned and ghost particles alike; then gravity (seed eqs. 4-5).
+  if (settings_.kinematicViscosity > 0.0) {
+    const NeighborLoop<Dim> loop(domain_.neighbors(), particles_.field(fields::position), kernel_);
+    const double h = kernel_.smoothingLength();
+    addViscousVelocityChange(particles_, loop, settings_.kinematicViscosity,
+                             settings_.poisson.etaSquaredFactor * h * h, dt);
+  }
+  const ConstFieldView kind = std::as_const(particles_).field(fields::kind);
+  const FieldView u = particles_.field(fields::velocity);
+  for (int i = 0; i < particles_.numOwned(); ++i)
+    if (kind(i) == fluidKind)
+      for (int a = 0; a < Dim; ++a) u(i, a) += dt * settings_.poisson.gravity[a];
+  domain_.updateGhosts({fields::velocity});
+}
+
+template <int Dim>
+void ProjectionStep<Dim>::movePositions(double dt)
+{
+  const ConstFieldView kind = std::as_const(particles_).field(fields::kind);
+  const ConstFieldView u = std::as_const(particles_).field(fields::velocity);
+  const FieldView x = particles_.field(fields::position);
+  for (int i = 0; i < particles_.numOwned(); ++i)
+    if (kind(i) == fluidKind)
+      for (int a = 0; a < Dim; ++a) x(i, a) += dt * u(i, a);  // seed eq. (8)
+}
+
+template <int Dim>
+StepReport ProjectionStep<Dim>::advance(double dt)
+{
+  StepReport report;
+  report.rebuilt = refreshNeighbours();
+  computeDensity();
+  predictVelocity(dt);
+  {
+    Teuchos::TimeMonitor t(timer("Nami: pressure Poisson rows"));
+    poisson_.prepare(particles_, domain_.neighbors(), dt);
+  }
+  {
+    Teuchos::TimeMonitor t(timer("Nami: pressure solve"));
+    // Any rebuild since the last solve (also one forced at a checkpoint) changes the pattern.
+    const bool patternChanged = domain_.counters().rebuilds != seenRebuilds_;
+    seenRebuilds_ = domain_.counters().rebuilds;
+    report.pressure = solver_->solve(particles_, domain_, poisson_, patternChanged);
+  }
+  {
+    Teuchos::TimeMonitor t(timer("Nami: corrector and positions"));
+    const NeighborLoop<Dim> loop(domain_.neighbors(), particles_.field(fields::position), kernel_);
+    applyPressureCorrection(particles_, loop, dt);
+    movePositions(dt);
+  }
+  return report;
+}
+
+NAMI_INSTANTIATE_FOR_DIMENSIONS(ProjectionStep)
+
+}  // namespace nami

@@ -1,0 +1,62 @@
+#pragma once
+// One time step of the projection method, seed eqs. (4)-(8), shared by ISPH
+// and EISPH; the PressureSolver is the only difference between them.
+//
+//   refreshNeighbours();  computeDensity();  predictVelocity();
+//   solvePressure();      correctVelocity(); movePositions();
+#include <memory>
+
+#include "core/Kernel.hpp"
+#include "core/ParticleSet.hpp"
+#include "neighbors/ParticleDomain.hpp"
+#include "operators/PressurePoisson.hpp"
+#include "schemes/PressureSolver.hpp"
+
+namespace nami {
+
+template <int Dim>
+struct ProjectionSettings {
+  PressurePoissonSettings<Dim> poisson;
+  double kinematicViscosity = 0.0;  ///< nu; no viscosity operator runs when 0
+};
+
+struct StepReport {
+  bool rebuilt = false;
+  PressureSolveStats pressure;
+};
+
+template <int Dim>
+class ProjectionStep {
+ public:
+  ProjectionStep(ParticleSet<Dim>& particles, ParticleDomain<Dim>& domain, const Kernel<Dim>& kernel,
+                 const ProjectionSettings<Dim>& settings, std::unique_ptr<PressureSolver<Dim>> solver);
+
+  /// Advances positions, velocities and pressure from t^n to t^n + dt.
+  StepReport advance(double dt);
+
+  /// Summation density (fluid) and rho0 (boundary) on owned rows and ghosts.
+  void computeDensity();
+
+  /// Before the first step (and after a restart): density, and the boundary
+  /// pressure extrapolated from the initial fluid pressure, so that the first
+  /// step does not start against walls at P = 0.
+  void initialize();
+
+  PressureSolver<Dim>& solver() { return *solver_; }
+  const ProjectionSettings<Dim>& settings() const { return settings_; }
+
+ private:
+  bool refreshNeighbours();
+  void predictVelocity(double dt);
+  void movePositions(double dt);
+
+  ParticleSet<Dim>& particles_;
+  ParticleDomain<Dim>& domain_;
+  const Kernel<Dim>& kernel_;
+  ProjectionSettings<Dim> settings_;
+  PressurePoisson<Dim> poisson_;
+  std::unique_ptr<PressureSolver<Dim>> solver_;
+  int seenRebuilds_ = -1;
+};
+
+}  // namespace nami

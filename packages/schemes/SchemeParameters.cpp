@@ -1,0 +1,54 @@
+#include "schemes/SchemeParameters.hpp"
+
+#include "input/ParameterSpec.hpp"
+#include "schemes/EisphSolver.hpp"
+#include "schemes/IsphSolver.hpp"
+
+namespace nami {
+
+void declareSchemeParameters(Teuchos::ParameterList& valid)
+{
+  auto& scheme = addSublist(valid, "Scheme", "The incompressible SPH scheme (seed section 2)");
+  addEnum(scheme, "Name", "EISPH", {"EISPH", "ISPH", "None"},
+          "EISPH: fully explicit pressure, seed eq. (14); ISPH: pressure Poisson equation solved with Belos + "
+          "Ifpack2, eq. (11); None: no time stepping (set-up and statistics only)");
+  addNumber(scheme, "Density Relaxation", 0.0005, 0.0, 1.0,
+            "alpha of the PPE source, seed eq. (9): weight of the density-invariance term (rho0 - rho)/dt^2");
+  addNumber(scheme, "Eta Squared Factor", 0.01, 1e-8, 1.0,
+            "eta^2 = factor * h^2 keeps the denominators of eq. (10) and of the viscosity away from zero");
+  addNumber(scheme, "Surface Density Ratio", 0.95, 0.0, 1.0,
+            "beta: a fluid particle with summation density below beta * rho0 is on the free surface (P = 0)");
+  addBool(scheme, "Clamp Negative Pressure", true,
+          "Set negative fluid pressures to 0 (avoids tensile instability at the free surface)");
+  addInteger(scheme, "Sweeps", 1, 1, 1000, "EISPH: explicit sweeps of eq. (14) per step (research knob)");
+  auto& solver = addSublist(scheme, "Linear Solver",
+                            "ISPH: 'Type' is a Belos solver name; every other entry goes to Belos unchanged");
+  solver.set("Type", std::string("GMRES"));
+  solver.set("Convergence Tolerance", 1e-8);
+  solver.set("Maximum Iterations", 1000);
+  solver.set("Num Blocks", 100);
+  markFreeForm(solver);
+  auto& preconditioner = addSublist(scheme, "Preconditioner",
+                                    "ISPH: 'Type' is an Ifpack2 preconditioner name (or None); every other entry "
+                                    "goes to Ifpack2 unchanged");
+  preconditioner.set("Type", std::string("RILUK"));
+  preconditioner.set("fact: iluk level-of-fill", 0);
+  markFreeForm(preconditioner);
+}
+
+std::string schemeName(const Teuchos::ParameterList& schemeList) { return schemeList.get<std::string>("Name"); }
+
+template <int Dim>
+std::unique_ptr<PressureSolver<Dim>> makePressureSolver(const Teuchos::ParameterList& schemeList)
+{
+  const bool clamp = schemeList.get<bool>("Clamp Negative Pressure");
+  if (schemeName(schemeList) == "ISPH")
+    return std::make_unique<IsphSolver<Dim>>(schemeList.sublist("Linear Solver"), schemeList.sublist("Preconditioner"),
+                                             clamp);
+  return std::make_unique<EisphSolver<Dim>>(schemeList.get<int>("Sweeps"), clamp);
+}
+
+template std::unique_ptr<PressureSolver<2>> makePressureSolver<2>(const Teuchos::ParameterList&);
+template std::unique_ptr<PressureSolver<3>> makePressureSolver<3>(const Teuchos::ParameterList&);
+
+}  // namespace nami

@@ -1,0 +1,123 @@
+#include "simulation/ProbeRecorder.hpp"
+
+#include <cmath>
+
+#include "input/InputValidation.hpp"
+#include "probes/PressureProbes.hpp"
+#include "probes/ProbeSeries.hpp"
+#include "probes/WaterLevelGauges.hpp"
+
+namespace nami {
+
+namespace {
+const std::string sensorsPath = "Nami/Probes/Pressure Sensors";
+const std::string gaugesPath = "Nami/Probes/Water Level Gauges";
+
+void requireLength(std::size_t given, std::size_t expected, const std::string& path, const std::string& what)
+{
+  if (given != expected)
+    throw InputError("parameter '" + path + "' has " + std::to_string(given) + " numbers; accepted: " +
+                     std::to_string(expected) + " (" + what + ")");
+}
+
+// Column names: SI first, then the non-dimensional value.
+std::vector<std::string> columns(const std::vector<std::string>& names, const std::string& si,
+                                 const std::string& scaled)
+{
+  std::vector<std::string> c{"t*sqrt(g/H)"};
+  for (const auto& n : names) c.push_back(n + "[" + si + "]");
+  for (const auto& n : names) c.push_back(n + "[" + scaled + "]");
+  return c;
+}
+}  // namespace
+
+template <int Dim>
+ProbeRecorder<Dim>::ProbeRecorder(const Teuchos::ParameterList& probesList, const std::string& directory, double dx,
+                                  double rho0, double gravity, double referenceHeight,
+                                  const Teuchos::RCP<const Teuchos::Comm<int>>& comm, double restartTime)
+    : pressureScale_(rho0 * gravity * referenceHeight),
+      timeScale_(std::sqrt(gravity / referenceHeight)),
+      height_(referenceHeight)
+{
+  const double interval = probesList.get<double>("Sample Interval");
+  auto open = [&](const std::string& file, const std::vector<std::string>& cols) {
+    const std::string path = directory + "/" + file;
+    return std::make_unique<ProbeSeries>(restartTime >= 0.0 ? ProbeSeries::resume(path, cols, interval, restartTime, comm)
+                                                            : ProbeSeries(path, cols, interval, comm));
+  };
+
+  const auto& s = probesList.sublist("Pressure Sensors");
+  const auto names = s.get<Teuchos::Array<std::string>>("Names");
+  if (!names.empty()) {
+    const auto positions = s.get<Teuchos::Array<double>>("Positions");
+    const auto normals = s.get<Teuchos::Array<double>>("Normals");
+    const std::string per = std::to_string(Dim) + " per sensor name";
+    requireLength(positions.size(), names.size() * Dim, sensorsPath + "/Positions", per);
+    requireLength(normals.size(), names.size() * Dim, sensorsPath + "/Normals", per);
+    std::vector<PressureSensor<Dim>> sensors(names.size());
+    for (std::size_t k = 0; k < sensors.size(); ++k) {
+      sensors[k].name = names[k];
+      for (int a = 0; a < Dim; ++a) {
+        sensors[k].position[a] = positions[k * Dim + a];
+        sensors[k].normal[a] = normals[k * Dim + a];
+      }
+      sensors[k].offset = s.get<double>("Offset") * dx;
+    }
+    try {
+      pressure_ = std::make_unique<PressureProbes<Dim>>(sensors);
+    } catch (const std::invalid_argument& e) {
+      throw InputError(sensorsPath + ": " + e.what());
+    }
+    pressureSeries_ = open("pressure_sensors.csv", columns(pressure_->names(), "Pa", "p/(rho*g*H)"));
+  }
+
+  const auto& g = probesList.sublist("Water Level Gauges");
+  const auto gaugeNames = g.get<Teuchos::Array<std::string>>("Names");
+  if (!gaugeNames.empty()) {
+    const auto positions = g.get<Teuchos::Array<double>>("Positions");
+    requireLength(positions.size(), gaugeNames.size() * (Dim - 1), gaugesPath + "/Positions",
+                  std::to_string(Dim - 1) + " per gauge name");
+    std::vector<WaterLevelGauge<Dim>> gauges(gaugeNames.size());
+    for (std::size_t k = 0; k < gauges.size(); ++k) {
+      gauges[k].name = gaugeNames[k];
+      for (int a = 0; a < Dim - 1; ++a) gauges[k].horizontal[a] = positions[k * (Dim - 1) + a];
+      gauges[k].bottom = g.get<double>("Bottom");
+      gauges[k].top = g.get<double>("Top");
+    }
+    try {
+      levels_ = std::make_unique<WaterLevelGauges<Dim>>(gauges);
+    } catch (const std::invalid_argument& e) {
+      throw InputError(gaugesPath + ": " + e.what());
+    }
+    levelSeries_ = open("water_levels.csv", columns(levels_->names(), "m", "h/H"));
+  }
+}
+
+template <int Dim>
+ProbeRecorder<Dim>::~ProbeRecorder() = default;
+
+template <int Dim>
+std::vector<std::string> ProbeRecorder<Dim>::files() const
+{
+  std::vector<std::string> f;
+  if (pressure_) f.push_back("pressure_sensors.csv");
+  if (levels_) f.push_back("water_levels.csv");
+  return f;
+}
+
+template <int Dim>
+void ProbeRecorder<Dim>::sample(const ParticleSet<Dim>& particles, const Kernel<Dim>& kernel, double time)
+{
+  auto record = [&](ProbeSeries& series, const std::vector<double>& si, double scale) {
+    std::vector<double> row{time * timeScale_};
+    row.insert(row.end(), si.begin(), si.end());
+    for (double v : si) row.push_back(v / scale);
+    series.record(time, row);
+  };
+  if (pressure_ && pressureSeries_->due(time)) record(*pressureSeries_, pressure_->measure(particles, kernel), pressureScale_);
+  if (levels_ && levelSeries_->due(time)) record(*levelSeries_, levels_->measure(particles, kernel), height_);
+}
+
+NAMI_INSTANTIATE_FOR_DIMENSIONS(ProbeRecorder)
+
+}  // namespace nami

@@ -1,0 +1,47 @@
+#pragma once
+// The probes a deck asks for (Probes sublist), sampled at a fixed rate and
+// written as CSV series in SI units and in the non-dimensional units of the
+// experiments: t sqrt(g/H), p/(rho g H), h/H.
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <Teuchos_ParameterList.hpp>
+
+#include "core/Kernel.hpp"
+#include "core/ParticleSet.hpp"
+
+namespace nami {
+
+class ProbeSeries;
+template <int Dim>
+class PressureProbes;
+template <int Dim>
+class WaterLevelGauges;
+
+template <int Dim>
+class ProbeRecorder {
+ public:
+  /// Throws InputError for inconsistent sensor or gauge lists. A restarted
+  /// run passes its restart time to continue the existing files.
+  ProbeRecorder(const Teuchos::ParameterList& probesList, const std::string& directory, double dx, double rho0,
+                double gravity, double referenceHeight, const Teuchos::RCP<const Teuchos::Comm<int>>& comm,
+                double restartTime = -1.0);
+  ~ProbeRecorder();
+
+  bool empty() const { return !pressure_ && !levels_; }
+  /// Samples when a sample is due at `time` (collective).
+  void sample(const ParticleSet<Dim>& particles, const Kernel<Dim>& kernel, double time);
+  std::vector<std::string> files() const;
+
+ private:
+  std::unique_ptr<PressureProbes<Dim>> pressure_;
+  std::unique_ptr<WaterLevelGauges<Dim>> levels_;
+  std::unique_ptr<ProbeSeries> pressureSeries_;
+  std::unique_ptr<ProbeSeries> levelSeries_;
+  double pressureScale_;  // rho g H
+  double timeScale_;      // sqrt(g / H)
+  double height_;         // H
+};
+
+}  // namespace nami

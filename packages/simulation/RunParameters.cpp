@@ -1,0 +1,66 @@
+#include "simulation/RunParameters.hpp"
+
+#include <limits>
+
+#include "input/ParameterSpec.hpp"
+
+namespace nami {
+
+void declareRunParameters(Teuchos::ParameterList& valid, int dim)
+{
+  const double inf = std::numeric_limits<double>::infinity();
+  auto& physics = addSublist(valid, "Physics", "Body force and fluid properties");
+  Teuchos::Array<double> gravity(dim, 0.0);
+  gravity[dim - 1] = -9.81;
+  addPoint(physics, "Gravity", gravity, dim, "Gravitational acceleration g (m/s^2); the last axis points up");
+  addNumber(physics, "Kinematic Viscosity", 1e-6, 0.0, 1e3,
+            "nu (m^2/s); 0 builds no viscosity operator. Water: 1e-6");
+
+  auto& time = addSublist(valid, "Time", "Time span and time-step rule");
+  addNumber(time, "End Time", 1.0, 0.0, inf, "Simulated time at which the run stops (s)");
+  addNumber(time, "CFL Number", 0.1, 1e-6, 10.0,
+            "dt <= CFL h / U with U the larger of the fastest particle and the Reference Velocity; for EISPH the "
+            "effective Mach number is about 2 CFL (doc/theory.md)");
+  addNumber(time, "Reference Velocity", 0.0, 0.0, inf,
+            "U floor of the CFL rule (m/s); 0 = sqrt(2 g H) with H the initial fluid height");
+  addNumber(time, "Viscous Number", 0.125, 1e-6, 10.0, "dt <= number * h^2 / nu");
+  addNumber(time, "Force Number", 0.25, 1e-6, 10.0, "dt <= number * sqrt(h / |g|)");
+  addNumber(time, "Fixed Time Step", 0.0, 0.0, inf, "A constant dt (s) instead of the rules above; 0 = off");
+  addInteger(time, "Maximum Steps", 0, 0, std::numeric_limits<int>::max(), "Stop after this many steps; 0 = no limit");
+
+  auto& stability = addSublist(valid, "Stability", "Blow-up detection: the run stops with a report and a snapshot");
+  addNumber(stability, "Maximum Speed Ratio", 20.0, 1.0, inf,
+            "A particle faster than this times the Reference Velocity is a blow-up");
+  addNumber(stability, "Maximum Density Ratio", 1.5, 1.0, inf,
+            "A fluid particle denser than this times rho0 is a blow-up (density collapse of the projection)");
+
+  auto& probes = addSublist(valid, "Probes", "Pressure sensors and water-level gauges, written as CSV series");
+  addNumber(probes, "Sample Interval", 0.001, 1e-9, inf, "Time between samples (s): a fixed rate");
+  addNumber(probes, "Reference Height", 0.0, 0.0, inf,
+            "H of the non-dimensional columns t sqrt(g/H), p/(rho g H), h/H (m); 0 = initial fluid height");
+  auto& sensors = addSublist(probes, "Pressure Sensors", "Wall pressure sensors");
+  sensors.set("Names", Teuchos::Array<std::string>(), "One name per sensor");
+  sensors.set("Positions", Teuchos::Array<double>(), "Sensor centres on the wall, Dimension numbers each (m)");
+  sensors.set("Normals", Teuchos::Array<double>(), "Inward wall normals, Dimension numbers each");
+  addNumber(sensors, "Offset", 1.0, 0.0, 100.0,
+            "The sensor reads the fluid this many particle spacings inside the wall along its normal");
+  auto& gauges = addSublist(probes, "Water Level Gauges", "Vertical lines where the water level is measured");
+  gauges.set("Names", Teuchos::Array<std::string>(), "One name per gauge");
+  gauges.set("Positions", Teuchos::Array<double>(), "Horizontal positions, Dimension - 1 numbers each (m)");
+  addNumber(gauges, "Bottom", 0.0, -inf, inf, "Floor height; levels are measured from it (m)");
+  addNumber(gauges, "Top", 1.0, -inf, inf, "Top of the measured line (m)");
+
+  auto& output = addSublist(valid, "Output", "Where and how often results are written");
+  addString(output, "Directory", "nami_output", "Folder for snapshots, series, checkpoints and the run log");
+  addNumber(output, "Snapshot Interval", 0.05, 0.0, inf,
+            "Simulated time between HDF5 snapshots (s), indexed by an XDMF file for ParaView; 0 = none");
+  Teuchos::Array<std::string> snapshotFields;
+  for (const char* f : {"velocity", "pressure", "density", "kind"}) snapshotFields.push_back(f);
+  output.set("Snapshot Fields", snapshotFields, "Fields in each snapshot (position is always written)");
+  addInteger(output, "Checkpoint Interval", 0, 0, std::numeric_limits<int>::max(),
+             "Steps between checkpoints (restart files); 0 = none");
+  addInteger(output, "Progress Interval", 200, 1, std::numeric_limits<int>::max(),
+             "Steps between progress lines on rank 0");
+}
+
+}  // namespace nami

@@ -1,0 +1,11 @@
+#pragma once
+// The run-level input sublists: "Physics" (gravity, viscosity), "Time" (end
+// time and time-step rule), "Stability" (blow-up detection), "Probes"
+// (sensors and gauges) and "Output" (snapshots, checkpoints, progress).
+#include <Teuchos_ParameterList.hpp>
+
+namespace nami {
+
+void declareRunParameters(Teuchos::ParameterList& valid, int dim);
+
+}  // namespace nami
