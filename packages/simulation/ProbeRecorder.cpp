@@ -32,19 +32,13 @@ std::vector<std::string> columns(const std::vector<std::string>& names, const st
 }  // namespace
 
 template <int Dim>
-ProbeRecorder<Dim>::ProbeRecorder(const Teuchos::ParameterList& probesList, const std::string& directory, double dx,
-                                  double rho0, double gravity, double referenceHeight,
-                                  const Teuchos::RCP<const Teuchos::Comm<int>>& comm, double restartTime)
+ProbeRecorder<Dim>::ProbeRecorder(const Teuchos::ParameterList& probesList, double dx, double rho0, double gravity,
+                                  double referenceHeight)
     : pressureScale_(rho0 * gravity * referenceHeight),
       timeScale_(std::sqrt(gravity / referenceHeight)),
-      height_(referenceHeight)
+      height_(referenceHeight),
+      interval_(probesList.get<double>("Sample Interval"))
 {
-  const double interval = probesList.get<double>("Sample Interval");
-  auto open = [&](const std::string& file, const std::vector<std::string>& cols) {
-    const std::string path = directory + "/" + file;
-    return std::make_unique<ProbeSeries>(restartTime >= 0.0 ? ProbeSeries::resume(path, cols, interval, restartTime, comm)
-                                                            : ProbeSeries(path, cols, interval, comm));
-  };
 
   const auto& s = probesList.sublist("Pressure Sensors");
   const auto names = s.get<Teuchos::Array<std::string>>("Names");
@@ -68,7 +62,6 @@ ProbeRecorder<Dim>::ProbeRecorder(const Teuchos::ParameterList& probesList, cons
     } catch (const std::invalid_argument& e) {
       throw InputError(sensorsPath + ": " + e.what());
     }
-    pressureSeries_ = open("pressure_sensors.csv", columns(pressure_->names(), "Pa", "p/(rho*g*H)"));
   }
 
   const auto& g = probesList.sublist("Water Level Gauges");
@@ -89,12 +82,24 @@ ProbeRecorder<Dim>::ProbeRecorder(const Teuchos::ParameterList& probesList, cons
     } catch (const std::invalid_argument& e) {
       throw InputError(gaugesPath + ": " + e.what());
     }
-    levelSeries_ = open("water_levels.csv", columns(levels_->names(), "m", "h/H"));
   }
 }
 
 template <int Dim>
 ProbeRecorder<Dim>::~ProbeRecorder() = default;
+
+template <int Dim>
+void ProbeRecorder<Dim>::open(const std::string& directory, const Teuchos::RCP<const Teuchos::Comm<int>>& comm,
+                              double restartTime)
+{
+  auto start = [&](const std::string& file, const std::vector<std::string>& cols) {
+    const std::string path = directory + "/" + file;
+    return std::make_unique<ProbeSeries>(restartTime >= 0.0 ? ProbeSeries::resume(path, cols, interval_, restartTime, comm)
+                                                            : ProbeSeries(path, cols, interval_, comm));
+  };
+  if (pressure_) pressureSeries_ = start("pressure_sensors.csv", columns(pressure_->names(), "Pa", "p/(rho*g*H)"));
+  if (levels_) levelSeries_ = start("water_levels.csv", columns(levels_->names(), "m", "h/H"));
+}
 
 template <int Dim>
 std::vector<std::string> ProbeRecorder<Dim>::files() const

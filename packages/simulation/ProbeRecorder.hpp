@@ -22,12 +22,16 @@ class WaterLevelGauges;
 template <int Dim>
 class ProbeRecorder {
  public:
-  /// Throws InputError for inconsistent sensor or gauge lists. A restarted
-  /// run passes its restart time to continue the existing files.
-  ProbeRecorder(const Teuchos::ParameterList& probesList, const std::string& directory, double dx, double rho0,
-                double gravity, double referenceHeight, const Teuchos::RCP<const Teuchos::Comm<int>>& comm,
-                double restartTime = -1.0);
+  /// Reads and checks the probes; throws InputError for inconsistent sensor
+  /// or gauge lists. Writes nothing.
+  ProbeRecorder(const Teuchos::ParameterList& probesList, double dx, double rho0, double gravity,
+                double referenceHeight);
   ~ProbeRecorder();
+
+  /// Starts the CSV series in `directory` or, for a restarted run
+  /// (restartTime >= 0), continues the existing files.
+  void open(const std::string& directory, const Teuchos::RCP<const Teuchos::Comm<int>>& comm,
+            double restartTime = -1.0);
 
   bool empty() const { return !pressure_ && !levels_; }
   /// Samples when a sample is due at `time` (collective).
@@ -42,6 +46,7 @@ class ProbeRecorder {
   double pressureScale_;  // rho g H
   double timeScale_;      // sqrt(g / H)
   double height_;         // H
+  double interval_;
 };
 
 }  // namespace nami

@@ -103,17 +103,28 @@ Simulation<Dim>::Simulation(const Teuchos::RCP<const Teuchos::Comm<int>>& comm, 
     ps.kinematicViscosity = input_.sublist("Physics").get<double>("Kinematic Viscosity");
     projection_ = std::make_unique<ProjectionStep<Dim>>(*particles_, *domain_, kernel_, ps,
                                                         makePressureSolver<Dim>(schemeList));
-    if (!restarted_ && input_.sublist("Scene").get<std::string>("Initial Pressure") == "Hydrostatic")
-      setHydrostaticPressure(g);
-    projection_->initialize();
+    if (restarted_) {
+      projection_->computeDensity();  // the checkpoint holds the pressure, boundary rows included
+    } else {
+      if (input_.sublist("Scene").get<std::string>("Initial Pressure") == "Hydrostatic") setHydrostaticPressure(g);
+      projection_->initialize();
+    }
 
-    // Only now, with the whole input valid and the scene built, is anything written.
     const auto& output = input_.sublist("Output");
+    for (const auto& name : output.get<Teuchos::Array<std::string>>("Snapshot Fields"))
+      if (!particles_->hasField(name)) {
+        std::string accepted;
+        for (const auto& f : particles_->fieldNames()) accepted += (accepted.empty() ? "'" : ", '") + f + "'";
+        throw InputError("parameter 'Nami/Output/Snapshot Fields' names '" + name + "', not a field of this run; " +
+                         "accepted: " + accepted);
+      }
+    probes_ = std::make_unique<ProbeRecorder<Dim>>(probesList, particleSpacing(input_.sublist("Scene")), rho0, g,
+                                                   referenceHeight_);
+    // Only now, with the whole input valid and the scene built, is anything written.
     outputDirectory_ = output.get<std::string>("Directory");
     if (comm->getRank() == 0) std::filesystem::create_directories(outputDirectory_);
     comm->barrier();
-    probes_ = std::make_unique<ProbeRecorder<Dim>>(probesList, outputDirectory_, particleSpacing(input_.sublist("Scene")),
-                                                   rho0, g, referenceHeight_, comm, restarted_ ? time_ : -1.0);
+    probes_->open(outputDirectory_, comm, restarted_ ? time_ : -1.0);
     if (output.get<double>("Snapshot Interval") > 0.0) {
       const auto names = output.get<Teuchos::Array<std::string>>("Snapshot Fields");
       try {

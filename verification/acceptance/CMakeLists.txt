@@ -1,0 +1,43 @@
+# Acceptance tests of the schemes at CI-affordable resolution (label
+# "acceptance"): each runs the real driver on a deck of inputs/ and checks the
+# result against an independent reference with the tolerance stated in the
+# checking script.
+find_program(NAMI_SYSTEM_PYTHON python3 PATHS /usr/bin NO_DEFAULT_PATH)
+set(inputs ${PROJECT_SOURCE_DIR}/inputs)
+set(here ${CMAKE_CURRENT_SOURCE_DIR})
+set(runs ${CMAKE_CURRENT_BINARY_DIR}/runs)
+set(data ${PROJECT_SOURCE_DIR}/../shared/data)
+set(mpirun ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} 2 ${NAMI_MPIEXEC_FLAGS})
+
+function(nami_scheme_run name deck scheme)
+  add_test(NAME acceptance_${name}_run
+    COMMAND ${mpirun} $<TARGET_FILE:nami> ${inputs}/${deck} --set Scheme/Name=${scheme}
+            --set Output/Directory=${runs}/${name} ${ARGN})
+  set_tests_properties(acceptance_${name}_run PROPERTIES FIXTURES_SETUP ${name} PROCESSORS 2 LABELS acceptance
+                       TIMEOUT 1200)
+endfunction()
+
+foreach(scheme EISPH ISPH)
+  string(TOLOWER ${scheme} s)
+  nami_scheme_run(hydrostatic_${s} hydrostatic_2d.xml ${scheme} --set "Time/End Time=1.0")
+  add_test(NAME acceptance_hydrostatic_${s}
+    COMMAND ${NAMI_SYSTEM_PYTHON} ${here}/check_hydrostatic.py ${runs}/hydrostatic_${s} 0.3)
+  set_tests_properties(acceptance_hydrostatic_${s} PROPERTIES FIXTURES_REQUIRED hydrostatic_${s} LABELS acceptance)
+  nami_scheme_run(dam_break_${s} dam_break_2d.xml ${scheme} --set "Output/Snapshot Interval=0")
+endforeach()
+
+add_test(NAME acceptance_dam_break_eisph_vs_isph
+  COMMAND ${NAMI_SYSTEM_PYTHON} ${here}/check_dam_break.py ${runs}/dam_break_eisph/pressure_sensors.csv
+          ${runs}/dam_break_isph/pressure_sensors.csv ${data}/lobovsky2014_h300/pressure/sensor_1.dat)
+set_tests_properties(acceptance_dam_break_eisph_vs_isph PROPERTIES
+  FIXTURES_REQUIRED "dam_break_eisph;dam_break_isph" LABELS acceptance)
+
+add_test(NAME acceptance_eisph_rank_independence
+  COMMAND ${here}/eisph_rank_independence.sh $<TARGET_FILE:nami> ${inputs}/dam_break_2d.xml ${runs}/ranks
+          ${MPIEXEC_EXECUTABLE} ${NAMI_MPIEXEC_FLAGS})
+set_tests_properties(acceptance_eisph_rank_independence PROPERTIES PROCESSORS 3 LABELS acceptance TIMEOUT 900)
+
+add_test(NAME acceptance_restart_continues
+  COMMAND ${here}/restart_continues.sh $<TARGET_FILE:nami> ${inputs}/dam_break_2d.xml ${runs}/restart
+          ${MPIEXEC_EXECUTABLE} ${NAMI_MPIEXEC_FLAGS})
+set_tests_properties(acceptance_restart_continues PROPERTIES PROCESSORS 3 LABELS acceptance TIMEOUT 900)

@@ -1,0 +1,44 @@
+#!/usr/bin/python3
+"""Hydrostatic tank acceptance check (issue: ISPH and EISPH schemes).
+
+Reads the last snapshot of a run and compares with the analytic
+P = rho g (H - y):
+  - L2 error of the fluid pressure relative to rho g H      < 3 %
+  - bottom pressure (mean over the lowest fluid row)        within 2 %
+  - largest fluid speed                                     < 1 % of sqrt(g H)
+Usage: check_hydrostatic.py RUN_DIR [H] [rho0] [g]
+"""
+import glob
+import sys
+
+import h5py
+import numpy as np
+
+run = sys.argv[1]
+H = float(sys.argv[2]) if len(sys.argv) > 2 else 0.3
+rho0 = float(sys.argv[3]) if len(sys.argv) > 3 else 1000.0
+g = float(sys.argv[4]) if len(sys.argv) > 4 else 9.81
+
+last = sorted(glob.glob(f"{run}/snapshot_*.h5"))[-1]
+with h5py.File(last, "r") as f:
+    x = f["position"][:]
+    p = f["pressure"][:]
+    u = f["velocity"][:]
+    kind = f["kind"][:]
+    time = f.attrs["time"]
+fluid = kind == 0
+y = x[fluid, 1]
+exact = rho0 * g * np.maximum(H - y, 0.0)
+scale = rho0 * g * H
+l2 = np.sqrt(np.mean((p[fluid] - exact) ** 2)) / scale
+bottom = y < y.min() + 0.5 * (np.sort(np.unique(np.round(y, 9)))[1] - y.min())
+bottom_error = abs(p[fluid][bottom].mean() - exact[bottom].mean()) / exact[bottom].mean()
+speed = np.sqrt((u[fluid] ** 2).sum(axis=1)).max() / np.sqrt(g * H)
+print(f"{last} at t = {time:.3f} s: L2 error {100 * l2:.2f} % (bound 3 %), bottom pressure error "
+      f"{100 * bottom_error:.2f} % (bound 2 %), max speed {100 * speed:.2f} % of sqrt(gH) (bound 1 %)")
+failed = [name for name, value, bound in
+          [("L2", l2, 0.03), ("bottom", bottom_error, 0.02), ("speed", speed, 0.01)] if not value < bound]
+if failed:
+    print("FAIL:", ", ".join(failed))
+    sys.exit(1)
+print("PASS")
