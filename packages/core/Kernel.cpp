@@ -66,6 +66,23 @@ double latticeSum(const Kernel<Dim>& kernel, double dx)
   return sum * std::pow(dx, Dim);
 }
 
+template <int Dim>
+double latticeGradientMoment(const Kernel<Dim>& kernel, double dx)
+{
+  const int m = static_cast<int>(std::ceil(kernel.support() / dx));
+  const int kMax = Dim == 3 ? m : 0;
+  double sum = 0.0;
+  for (int i = -m; i <= m; ++i)
+    for (int j = -m; j <= m; ++j)
+      for (int k = -kMax; k <= kMax; ++k) {
+        const double x0 = i * dx;
+        sum -= x0 * x0 * kernel.gradientFactor(dx * std::sqrt(double(i * i + j * j + k * k)));
+      }
+  return sum * std::pow(dx, Dim) / latticeSum(kernel, dx);
+}
+
+template double latticeGradientMoment<2>(const Kernel<2>&, double);
+template double latticeGradientMoment<3>(const Kernel<3>&, double);
 template double latticeSum<2>(const Kernel<2>&, double);
 template double latticeSum<3>(const Kernel<3>&, double);
 

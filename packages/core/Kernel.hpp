@@ -99,4 +99,11 @@ class Kernel {
 template <int Dim>
 double latticeSum(const Kernel<Dim>& kernel, double dx);
 
+/// sum_k dx^Dim (-x_k,0^2) F(|x_k|) / latticeSum over the same lattice: what
+/// the SPH gradient sum_j V_j (f_j - f_i) grad_i W_ij returns for f = x_0 on a
+/// lattice of particles at the reference density. 1 for the exact kernel
+/// integral; 0.992 for Wendland C2 at h = 1.5 dx in 2D, 0.964 at 1.3 dx.
+template <int Dim>
+double latticeGradientMoment(const Kernel<Dim>& kernel, double dx);
+
 }  // namespace nami

@@ -3,7 +3,7 @@
 namespace nami {
 
 template <int Dim>
-void applyPressureCorrection(ParticleSet<Dim>& particles, const NeighborLoop<Dim>& loop, double dt)
+void applyPressureCorrection(ParticleSet<Dim>& particles, const NeighborLoop<Dim>& loop, double dt, double scale)
 {
   const int n = particles.numOwned();
   const ConstFieldView kind = particles.field(fields::kind);
@@ -20,11 +20,11 @@ void applyPressureCorrection(ParticleSet<Dim>& particles, const NeighborLoop<Dim
       const double c = mass(j) * (pi + p(j) / (rho(j) * rho(j))) * F;
       for (int a = 0; a < Dim; ++a) grad[a] += c * rij[a];
     });
-    for (int a = 0; a < Dim; ++a) u(i, a) -= dt * grad[a];  // seed eq. (6)-(7)
+    for (int a = 0; a < Dim; ++a) u(i, a) -= dt * scale * grad[a];  // seed eq. (6)-(7)
   }
 }
 
-template void applyPressureCorrection<2>(ParticleSet<2>&, const NeighborLoop<2>&, double);
-template void applyPressureCorrection<3>(ParticleSet<3>&, const NeighborLoop<3>&, double);
+template void applyPressureCorrection<2>(ParticleSet<2>&, const NeighborLoop<2>&, double, double);
+template void applyPressureCorrection<3>(ParticleSet<3>&, const NeighborLoop<3>&, double, double);
 
 }  // namespace nami

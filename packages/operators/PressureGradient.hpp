@@ -7,9 +7,11 @@
 
 namespace nami {
 
-/// u_i -= dt (grad P / rho)_i for owned fluid particles. Needs pressure,
-/// density and mass on ghosts.
+/// u_i -= dt scale (grad P / rho)_i for owned fluid particles. Needs
+/// pressure, density and mass on ghosts. `scale` = 1 / latticeGradientMoment
+/// makes the gradient exact for a linear field on the initial lattice (the
+/// hydrostatic state), as the mass scaling makes the density exact there.
 template <int Dim>
-void applyPressureCorrection(ParticleSet<Dim>& particles, const NeighborLoop<Dim>& loop, double dt);
+void applyPressureCorrection(ParticleSet<Dim>& particles, const NeighborLoop<Dim>& loop, double dt, double scale);
 
 }  // namespace nami

@@ -14,6 +14,8 @@ class EisphSolver : public PressureSolver<Dim> {
   std::string name() const override { return "EISPH"; }
   PressureSolveStats solve(ParticleSet<Dim>& particles, ParticleDomain<Dim>& domain, const PressurePoisson<Dim>& rows,
                            bool patternChanged) override;
+  /// One scratch value per row: no matrix, no Krylov vectors.
+  std::size_t bytes() const override { return next_.capacity() * sizeof(double); }
 
  private:
   int sweeps_;

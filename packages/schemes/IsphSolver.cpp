@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <iostream>
 #include <stdexcept>
+#include <utility>
+#include <vector>
 
 #include <BelosLinearProblem.hpp>
 #include <BelosSolverFactory.hpp>
@@ -10,6 +12,7 @@
 #include <Ifpack2_Factory.hpp>
 #include <Teuchos_TimeMonitor.hpp>
 #include <Tpetra_CrsMatrix.hpp>
+#include <Tpetra_Import.hpp>
 #include <Tpetra_MultiVector.hpp>
 
 #include "input/InputValidation.hpp"
@@ -37,9 +40,112 @@ struct IsphSolver<Dim>::Trilinos {
   Teuchos::RCP<MV> rhs;
   Teuchos::RCP<Preconditioner> preconditioner;
   Teuchos::RCP<Solver> solver;
-  std::vector<LocalIndex> columns;
-  std::vector<double> values;
+  // Row i of the matrix holds the diagonal and the neighbour list of i, so it
+  // starts at list.offsets()[i] + i. Inside a row the columns are sorted; these
+  // say where each coefficient sits in the value array while the pattern lasts.
+  std::vector<std::size_t> neighbourSlot;  ///< of neighbour-list entry k
+  std::vector<std::size_t> diagonalSlot;   ///< of row i
+
+  void buildPattern(const ParticleSet<Dim>& particles, const NeighborList<Dim>& list);
+  void assemble(const NeighborList<Dim>& list, const PressurePoisson<Dim>& rows, ConstFieldView pressure);
 };
+
+template <int Dim>
+void IsphSolver<Dim>::Trilinos::buildPattern(const ParticleSet<Dim>& particles, const NeighborList<Dim>& list)
+{
+  using LocalGraph = typename Matrix::local_graph_device_type;
+  const int n = list.numRows();
+  const int* offsets = list.offsets();
+  const int* indices = list.indices();
+  const std::size_t entries = list.numPairs() + n;
+  typename LocalGraph::row_map_type::non_const_type rowPointers(
+      Kokkos::ViewAllocateWithoutInitializing("ISPH row pointers"), n + 1);
+  typename LocalGraph::entries_type::non_const_type columns(Kokkos::ViewAllocateWithoutInitializing("ISPH columns"),
+                                                            entries);
+  const auto hostRowPointers = Kokkos::create_mirror_view(rowPointers);
+  const auto hostColumns = Kokkos::create_mirror_view(columns);
+  neighbourSlot.resize(list.numPairs());
+  diagonalSlot.resize(n);
+  std::vector<std::pair<LocalIndex, int>> row;  // (column, list entry; -1 for the diagonal)
+  for (int i = 0; i < n; ++i) {
+    const std::size_t begin = offsets[i] + i;
+    hostRowPointers(i) = begin;
+    row.assign(1, {i, -1});
+    for (int k = offsets[i]; k < offsets[i + 1]; ++k) row.emplace_back(indices[k], k);
+    std::sort(row.begin(), row.end());
+    for (std::size_t e = 0; e < row.size(); ++e) {
+      hostColumns(begin + e) = row[e].first;
+      (row[e].second < 0 ? diagonalSlot[i] : neighbourSlot[row[e].second]) = begin + e;
+    }
+  }
+  hostRowPointers(n) = entries;
+  Kokkos::deep_copy(rowPointers, hostRowPointers);
+  Kokkos::deep_copy(columns, hostColumns);
+  const typename Matrix::local_matrix_device_type::values_type values("ISPH values", entries);
+  // Columns are local indices of the overlap map (owned, then ghosts), and the
+  // particles' halo Import is exactly the domain-to-column Import the matrix
+  // needs: the expert fill-complete takes it instead of building another,
+  // which would cost a round of communication per rebuild.
+  matrix = Teuchos::rcp(new Matrix(particles.ownedMap(), particles.overlapMap(), rowPointers, columns, values));
+  matrix->expertStaticFillComplete(particles.ownedMap(), particles.ownedMap(), particles.haloImport());
+  rhs = Teuchos::rcp(new MV(particles.ownedMap(), 1));
+}
+
+template <int Dim>
+void IsphSolver<Dim>::Trilinos::assemble(const NeighborList<Dim>& list, const PressurePoisson<Dim>& rows,
+                                        ConstFieldView pressure)
+{
+  // The values go straight into the fill-complete matrix's own storage: the
+  // pattern is unchanged, so no resumeFill/fillComplete is needed, and apply()
+  // and the preconditioner's compute() read that storage. Entries outside the
+  // support this step stay in the pattern with value 0. Fluid rows are
+  // negated so that the diagonal is positive:
+  //   -sum_j A_ij P_i + sum_j A_ij P_j = -B_i.
+  const auto valueView = matrix->getLocalMatrixHost().values;
+  double* values = valueView.data();
+  std::fill(values, values + valueView.extent(0), 0.0);
+  auto b = rhs->getLocalViewHost(Tpetra::Access::OverwriteAll);
+  const int* offsets = list.offsets();
+  const int* indices = list.indices();
+  for (int i = 0; i < rows.numRows(); ++i) {
+    // PressurePoisson visits the neighbours of row i in list order, skipping
+    // those outside the support, so a cursor finds each one's list entry.
+    int k = offsets[i];
+    auto slot = [&](int j) {
+      while (indices[k] != j) ++k;
+      return neighbourSlot[k++];
+    };
+    double diagonal = 1.0, source = 0.0;
+    switch (rows.row(i)) {
+      case PressureRow::Fluid: {
+        double sumA = 0.0;
+        rows.forEachFluidCoefficient(i, [&](int j, double a) {
+          values[slot(j)] = a;
+          sumA += a;
+        });
+        if (sumA != 0.0) {
+          diagonal = -sumA;
+          source = -rows.source(i);
+        } else {  // no neighbour inside the support: P_i = 0
+          std::fill(values + offsets[i] + i, values + offsets[i + 1] + i + 1, 0.0);
+        }
+        break;
+      }
+      case PressureRow::Surface: break;
+      case PressureRow::Boundary:
+        // Wall and dummy pressures enter the solve as known values (their
+        // current ones) and are extrapolated from the new fluid pressure
+        // afterwards, as in EISPH. Coupling the Adami rows into the matrix
+        // instead makes it singular for a fluid particle whose neighbours
+        // are walls that extrapolate from that particle alone (a film on a
+        // wall after an impact); held fixed, the fluid block stays an M-matrix.
+        source = pressure(i);
+        break;
+    }
+    values[diagonalSlot[i]] = diagonal;
+    b(i, 0) = source;
+  }
+}
 
 namespace {
 // Splits off our "Type" key; everything else is Trilinos' own.
@@ -62,7 +168,7 @@ IsphSolver<Dim>::IsphSolver(const Teuchos::ParameterList& linearSolver, const Te
 {
   t_->solverParameters = Teuchos::rcp(new Teuchos::ParameterList);
   t_->solverType = takeType(linearSolver, *t_->solverParameters, "GMRES");
-  t_->preconditionerType = takeType(preconditioner, t_->preconditionerParameters, "RILUK");
+  t_->preconditionerType = takeType(preconditioner, t_->preconditionerParameters, "CHEBYSHEV");
   Belos::SolverFactory<double, typename Trilinos::MV, typename Trilinos::Operator> factory;
   if (!factory.isSupported(t_->solverType)) {
     std::string accepted;
@@ -85,35 +191,23 @@ std::size_t IsphSolver<Dim>::bytes() const
 {
   if (t_->matrix.is_null()) return 0;
   const std::size_t entries = t_->matrix->getNodeNumEntries(), rows = t_->matrix->getNodeNumRows();
-  // values + column indices + row offsets, the right-hand side, and the
-  // preconditioner's factors (ILU(0)-sized).
-  return entries * (2 * sizeof(double) + 2 * sizeof(LocalIndex)) + rows * (2 * sizeof(std::size_t) + sizeof(double));
+  // Matrix values, column indices and row pointers; the slot maps; the
+  // right-hand side; and, as an allowance for the preconditioner, as much
+  // again as the matrix (an ILU(0) factor; Chebyshev holds a few vectors).
+  return entries * (2 * (sizeof(double) + sizeof(LocalIndex)) + sizeof(std::size_t)) +
+         rows * (2 * sizeof(std::size_t) + sizeof(double));
 }
 
 template <int Dim>
 PressureSolveStats IsphSolver<Dim>::solve(ParticleSet<Dim>& particles, ParticleDomain<Dim>& domain,
                                           const PressurePoisson<Dim>& rows, bool patternChanged)
 {
-  using Matrix = typename Trilinos::Matrix;
   const auto& list = domain.neighbors();
   const int n = rows.numRows();
   Trilinos& t = *t_;
-  const bool newPattern = patternChanged || t.matrix.is_null();
-  if (newPattern) {
+  if (patternChanged || t.matrix.is_null()) {
     Teuchos::TimeMonitor timer(*Teuchos::TimeMonitor::getNewTimer("Nami: ISPH: graph + symbolic set-up"));
-    // One entry per neighbour-list pair plus the diagonal; columns are local
-    // indices of the overlap map (owned, then ghosts).
-    Teuchos::Array<std::size_t> perRow(n);
-    for (int i = 0; i < n; ++i) perRow[i] = list.count(i) + 1;
-    t.matrix = Teuchos::rcp(new Matrix(particles.ownedMap(), particles.overlapMap(), perRow()));
-    for (int i = 0; i < n; ++i) {
-      t.columns.assign(1, i);
-      list.forEachNeighbor(i, [&](int j) { t.columns.push_back(j); });
-      t.values.assign(t.columns.size(), 0.0);
-      t.matrix->insertLocalValues(i, t.columns.size(), t.values.data(), t.columns.data());
-    }
-    t.matrix->fillComplete(particles.ownedMap(), particles.ownedMap());
-    t.rhs = Teuchos::rcp(new typename Trilinos::MV(particles.ownedMap(), 1));
+    t.buildPattern(particles, list);
     t.preconditioner = Teuchos::null;
     if (t.preconditionerType != "None") {
       Ifpack2::Factory factory;
@@ -122,50 +216,13 @@ PressureSolveStats IsphSolver<Dim>::solve(ParticleSet<Dim>& particles, ParticleD
       t.preconditioner->initialize();
     }
   }
-
   {
     Teuchos::TimeMonitor timer(*Teuchos::TimeMonitor::getNewTimer("Nami: ISPH: assemble"));
-    // Entries outside the support this step stay in the pattern with value 0.
-    // Fluid rows are negated so that the diagonal is positive:
-    //   -sum_j A_ij P_i + sum_j A_ij P_j = -B_i.
-    t.matrix->resumeFill();
-    t.matrix->setAllToScalar(0.0);
-    auto rhs = t.rhs->getLocalViewHost(Tpetra::Access::OverwriteAll);
-    for (int i = 0; i < n; ++i) {
-      t.columns.assign(1, i);
-      t.values.assign(1, 1.0);
-      double b = 0.0;
-      switch (rows.row(i)) {
-        case PressureRow::Fluid: {
-          double sumA = 0.0;
-          rows.forEachFluidCoefficient(i, [&](int j, double a) {
-            t.columns.push_back(j);
-            t.values.push_back(a);
-            sumA += a;
-          });
-          if (sumA != 0.0) {
-            t.values[0] = -sumA;
-            b = -rows.source(i);
-          } else {
-            t.columns.resize(1);
-            t.values.resize(1);
-          }
-          break;
-        }
-        case PressureRow::Surface: break;
-        case PressureRow::Boundary:
-          rows.forEachBoundaryWeight(i, [&](int f, double w) {
-            t.columns.push_back(f);
-            t.values.push_back(-w);
-          });
-          b = rows.source(i);
-          break;
-      }
-      rhs(i, 0) = b;
-      t.matrix->replaceLocalValues(i, static_cast<LocalIndex>(t.columns.size()), t.values.data(), t.columns.data());
-    }
-    t.matrix->fillComplete(particles.ownedMap(), particles.ownedMap());
-    if (!t.preconditioner.is_null()) t.preconditioner->compute();
+    t.assemble(list, rows, std::as_const(particles).field(fields::pressure));
+  }
+  if (!t.preconditioner.is_null()) {
+    Teuchos::TimeMonitor timer(*Teuchos::TimeMonitor::getNewTimer("Nami: ISPH: preconditioner compute"));
+    t.preconditioner->compute();
   }
 
   PressureSolveStats stats;
@@ -191,7 +248,7 @@ PressureSolveStats IsphSolver<Dim>::solve(ParticleSet<Dim>& particles, ParticleD
       if (rows.row(i) == PressureRow::Fluid) p(i) = std::max(p(i), 0.0);
   }
   domain.updateGhosts({fields::pressure});
-  if (clampNegative_) applyBoundaryPressure(particles, domain, rows);
+  applyBoundaryPressure(particles, domain, rows);
   return stats;
 }
 

@@ -4,8 +4,10 @@
 // ghost overlap map, a Belos solver from Belos::SolverFactory and an Ifpack2
 // preconditioner from Ifpack2::Factory. The "Linear Solver" and
 // "Preconditioner" sublists pass Trilinos' own parameter names straight
-// through. The graph and the preconditioner's symbolic set-up are rebuilt
-// only when the neighbour lists were.
+// through. The graph (sorted, with the particles' halo Import as its
+// column Import) and the preconditioner's symbolic set-up are rebuilt only
+// when the neighbour lists were; every other step writes the new values in
+// place and refreshes only the preconditioner's numeric set-up.
 #include <memory>
 
 #include <Teuchos_ParameterList.hpp>
@@ -26,7 +28,7 @@ class IsphSolver : public PressureSolver<Dim> {
   PressureSolveStats solve(ParticleSet<Dim>& particles, ParticleDomain<Dim>& domain, const PressurePoisson<Dim>& rows,
                            bool patternChanged) override;
   /// Bytes held by the matrix, its graph and the solver's vectors on this rank (estimate).
-  std::size_t bytes() const;
+  std::size_t bytes() const override;
 
  private:
   struct Trilinos;

@@ -115,7 +115,7 @@ StepReport ProjectionStep<Dim>::advance(double dt)
   {
     Teuchos::TimeMonitor t(timer("Nami: corrector and positions"));
     const NeighborLoop<Dim> loop(domain_.neighbors(), particles_.field(fields::position), kernel_);
-    applyPressureCorrection(particles_, loop, dt);
+    applyPressureCorrection(particles_, loop, dt, settings_.gradientScale);
     movePositions(dt);
   }
   return report;

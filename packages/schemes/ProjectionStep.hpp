@@ -18,6 +18,7 @@ template <int Dim>
 struct ProjectionSettings {
   PressurePoissonSettings<Dim> poisson;
   double kinematicViscosity = 0.0;  ///< nu; no viscosity operator runs when 0
+  double gradientScale = 1.0;       ///< 1 / latticeGradientMoment (see PressureGradient.hpp)
 };
 
 struct StepReport {

@@ -31,8 +31,13 @@ void declareSchemeParameters(Teuchos::ParameterList& valid)
   auto& preconditioner = addSublist(scheme, "Preconditioner",
                                     "ISPH: 'Type' is an Ifpack2 preconditioner name (or None); every other entry "
                                     "goes to Ifpack2 unchanged");
-  preconditioner.set("Type", std::string("RILUK"));
-  preconditioner.set("fact: iluk level-of-fill", 0);
+  // Chebyshev on the Jacobi-scaled rows: mat-vecs only, set up with a few
+  // more, and as strong at any rank count. RILUK refactors every step (half
+  // a solve or more), its triangular solves run at a fifth of mat-vec speed
+  // in Trilinos 13.2, and its per-rank blocks need more iterations with each
+  // added rank.
+  preconditioner.set("Type", std::string("CHEBYSHEV"));
+  preconditioner.set("chebyshev: degree", 6);
   markFreeForm(preconditioner);
 }
 

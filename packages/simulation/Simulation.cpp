@@ -101,6 +101,7 @@ Simulation<Dim>::Simulation(const Teuchos::RCP<const Teuchos::Comm<int>>& comm, 
     ps.poisson.surfaceDensityRatio = schemeList.get<double>("Surface Density Ratio");
     ps.poisson.gravity = gravity;
     ps.kinematicViscosity = input_.sublist("Physics").get<double>("Kinematic Viscosity");
+    ps.gradientScale = 1.0 / latticeGradientMoment(kernel_, particleSpacing(input_.sublist("Scene")));
     projection_ = std::make_unique<ProjectionStep<Dim>>(*particles_, *domain_, kernel_, ps,
                                                         makePressureSolver<Dim>(schemeList));
     if (restarted_) {
@@ -338,6 +339,10 @@ void Simulation<Dim>::printSummary(std::ostream& log)
   const auto& comm = *particles_->comm();
   double rss = static_cast<double>(peakResidentBytes()), rssAll = 0.0;
   Teuchos::reduceAll(comm, Teuchos::REDUCE_SUM, rss, Teuchos::outArg(rssAll));
+  double held[2] = {static_cast<double>(particles_->bytes() + domain_->neighbors().bytes()),
+                    static_cast<double>(projection_->solver().bytes())};
+  double heldAll[2] = {0.0, 0.0};
+  Teuchos::reduceAll(comm, Teuchos::REDUCE_SUM, 2, held, heldAll);
   const double n = static_cast<double>(particles_->numGlobal());
   if (comm.getRank() == 0) {
     log << std::setprecision(4);
@@ -347,7 +352,8 @@ void Simulation<Dim>::printSummary(std::ostream& log)
         << totals_.simulatedTime << " s, wall time " << totals_.wallSeconds << " s (set-up " << setupSeconds_ << " s)\n";
     log << "  particle-steps/s " << totals_.particleSteps / totals_.wallSeconds << ", wall time per step "
         << totals_.wallSeconds / std::max<long>(totals_.steps, 1) << " s\n";
-    log << "  peak memory " << rssAll / n << " bytes/particle (sum of ranks' peak RSS over particles)\n";
+    log << "  peak memory " << rssAll / n << " bytes/particle (sum of ranks' peak RSS over particles); held: fields "
+        << "and neighbour list " << heldAll[0] / n << ", pressure solver " << heldAll[1] / n << " bytes/particle\n";
     log << "  neighbour-list rebuilds " << domain_->counters().rebuilds << ", particles removed (left the domain) "
         << domain_->counters().removed << "\n";
     if (totals_.solverIterations > 0 && projection_->solver().name() == "ISPH")

@@ -53,6 +53,8 @@ class Simulation {
   double time() const { return time_; }
   long step() const { return step_; }
   const RunTotals& totals() const { return totals_; }
+  /// The time stepper, or null for Scheme/Name = None.
+  ProjectionStep<Dim>* projection() { return projection_.get(); }
 
  private:
   void reportParticleBlock(std::ostream& log);

@@ -114,3 +114,16 @@ TEUCHOS_UNIT_TEST(Kernel, NamesRoundTripAndRejectUnknown)
   for (auto type : allTypes) TEST_ASSERT(nami::kernelTypeFromName(nami::kernelTypeName(type)) == type);
   TEST_THROW(nami::kernelTypeFromName("Gaussian"), std::invalid_argument);
 }
+
+// Lattice sums against an independent evaluation (a separate Python script
+// summing the same Wendland C2 formula over a 2D lattice, recorded in
+// doc/theory.md): the mass scaling and the gradient calibration of scenes.
+TEUCHOS_UNIT_TEST(Kernel, LatticeSumsWendland2D)
+{
+  const double dx = 0.01;
+  const Kernel<2> w13(KernelType::WendlandC2, 1.3 * dx), w15(KernelType::WendlandC2, 1.5 * dx);
+  TEST_FLOATING_EQUALITY(nami::latticeSum(w13, dx), 1.0104731521070873, 1e-10);
+  TEST_FLOATING_EQUALITY(nami::latticeSum(w15, dx), 1.0051423407773568, 1e-10);
+  TEST_FLOATING_EQUALITY(nami::latticeGradientMoment(w13, dx), 0.963827173549846, 1e-10);
+  TEST_FLOATING_EQUALITY(nami::latticeGradientMoment(w15, dx), 0.9922965414754359, 1e-10);
+}

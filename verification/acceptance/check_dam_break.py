@@ -4,7 +4,9 @@
 EISPH against ISPH: impact time within 5 %, peak within 20 %, mean over the
 post-impact plateau t sqrt(g/H) in [3, 5] within 10 %. Both schemes against
 the experiment's plateau within 25 %.
-Usage: check_dam_break.py EISPH_CSV ISPH_CSV EXPERIMENT_SENSOR_1 [--report-only]
+Usage: check_dam_break.py EISPH_CSV ISPH_CSV EXPERIMENT_SENSOR_1 [--schemes | --experiment]
+--schemes checks only EISPH against ISPH, --experiment only both against the
+experiment; without either, all five checks.
 Impact: the first time p/(rho g H) exceeds 0.2 (half a hydrostatic metre of
 the 0.3 m column would be 1).
 """
@@ -13,7 +15,8 @@ import sys
 import numpy as np
 
 eisph_csv, isph_csv, experiment = sys.argv[1:4]
-report_only = "--report-only" in sys.argv
+only_schemes = "--schemes" in sys.argv
+only_experiment = "--experiment" in sys.argv
 
 
 def sensor(path, column):
@@ -42,11 +45,15 @@ checks = [
     ("EISPH vs experiment plateau", abs(e["plateau"] - x["plateau"]) / x["plateau"], 0.25),
     ("ISPH vs experiment plateau", abs(i["plateau"] - x["plateau"]) / x["plateau"], 0.25),
 ]
+if only_schemes:
+    checks = checks[:3]
+if only_experiment:
+    checks = checks[3:]
 failed = False
 for name, value, bound in checks:
     ok = value < bound
     failed |= not ok
     print(f"  {name}: {100 * value:.1f} % (bound {100 * bound:.0f} %) {'ok' if ok else 'FAIL'}")
-if failed and not report_only:
+if failed:
     sys.exit(1)
-print("PASS" if not failed else "REPORTED")
+print("PASS")
