@@ -89,10 +89,11 @@ void run(const Options& opt)
   double rss = static_cast<double>(peakResidentBytes() - rssBefore), rssAll = 0.0;
   Teuchos::reduceAll(*comm, Teuchos::REDUCE_SUM, rss, Teuchos::outArg(rssAll));
   const double n = static_cast<double>(particles->numGlobal());
+  const double imbalance = domain.imbalance();  // collective
   if (comm->getRank() == 0) {
     std::printf("dim %d  ranks %d  particles %.0f  kernel %s h/dx %.2f  partition %s\n", Dim, comm->getSize(), n,
                 opt.kernel.c_str(), opt.hOverDx, opt.partition.c_str());
-    std::printf("neighbours/particle %.1f  imbalance %.3f\n", pairsAll / n, domain.imbalance());
+    std::printf("neighbours/particle %.1f  imbalance %.3f\n", pairsAll / n, imbalance);
     std::printf("rebuild (migration+ghosts+list) %.4f s\n", rebuild);
     std::printf("density pass %.4f s  = %.3g pairs/s  = %.3g pairs/s/rank\n", density, pairsAll / density,
                 pairsAll / density / comm->getSize());

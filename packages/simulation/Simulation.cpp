@@ -255,6 +255,7 @@ void Simulation<Dim>::timeLoop(std::ostream& log)
   const auto t0 = Clock::now();
   const long firstStep = step_;
   const double startTime = time_;
+  GlobalId removedSoFar = domain_->counters().removed;
   while (time_ < endTime * (1.0 - 1e-12) && (maxSteps == 0 || step_ - firstStep < maxSteps)) {
     double dt = control.timeStep(kernel_.smoothingLength(), maxFluidSpeed(), nu, g);
     // Spread the remainder over whole steps instead of ending on a sliver.
@@ -276,6 +277,12 @@ void Simulation<Dim>::timeLoop(std::ostream& log)
       os << "blow-up at step " << step_ << ", t = " << time_ << " s: particle " << blowUp.id << ", " << blowUp.reason
          << (snapshots_ ? "; final snapshot written to " + snapshots_->snapshotPath(step_) : std::string());
       throw BlowUpError(os.str());
+    }
+    if (domain_->counters().removed != removedSoFar) {
+      if (root)
+        log << "step " << step_ << ": " << domain_->counters().removed - removedSoFar
+            << " particle(s) left the domain and were removed (" << domain_->counters().removed << " in all)\n";
+      removedSoFar = domain_->counters().removed;
     }
     probes_->sample(*particles_, kernel_, time_);
     if (snapshots_ && time_ >= nextSnapshot_ * (1.0 - 1e-12)) {

@@ -89,3 +89,35 @@ TEUCHOS_UNIT_TEST(Migration, RandomDisplacementsMetis2D) { checkMigration<2>(Par
 TEUCHOS_UNIT_TEST(Migration, RandomDisplacementsRcb2D) { checkMigration<2>(PartitionMethod::Rcb, out, success); }
 TEUCHOS_UNIT_TEST(Migration, RandomDisplacementsMetis3D) { checkMigration<3>(PartitionMethod::Metis, out, success); }
 TEUCHOS_UNIT_TEST(Migration, RandomDisplacementsRcb3D) { checkMigration<3>(PartitionMethod::Rcb, out, success); }
+
+namespace {
+// Crowding every particle into one corner unbalances the ranks; the rebuild
+// measures max/mean owned particles and repartitions past the threshold.
+template <int Dim>
+void checkRepartitionOnImbalance(Teuchos::FancyOStream& out, bool& success)
+{
+  auto comm = Teuchos::DefaultComm<int>::getComm();
+  const double dx = Dim == 2 ? 0.02 : 0.05;
+  auto particles = testing::makeBlock<Dim>(comm, dx, 0.0);
+  auto settings = testing::unitDomain<Dim>(2.6 * dx, 0.0);
+  settings.imbalanceThreshold = 1.2;
+  ParticleDomain<Dim> domain(*particles, settings);
+  domain.rebuild();
+  const int before = domain.counters().repartitions;
+  FieldView x = particles->field(fields::position);
+  for (int i = 0; i < particles->numOwned(); ++i)
+    for (int a = 0; a < Dim; ++a) x(i, a) *= 0.3;  // into [0, 0.3]^Dim
+  domain.rebuild();
+  out << "ranks " << comm->getSize() << ": repartitions " << before << " -> " << domain.counters().repartitions
+      << ", imbalance after " << domain.imbalance() << "\n";
+  if (comm->getSize() > 1) {
+    TEST_EQUALITY(domain.counters().repartitions, before + 1);
+    TEST_COMPARE(domain.imbalance(), <=, settings.imbalanceThreshold);
+  } else {
+    TEST_EQUALITY(domain.counters().repartitions, before);  // one rank never repartitions
+  }
+}
+}  // namespace
+
+TEUCHOS_UNIT_TEST(Migration, RepartitionsPastThreshold2D) { checkRepartitionOnImbalance<2>(out, success); }
+TEUCHOS_UNIT_TEST(Migration, RepartitionsPastThreshold3D) { checkRepartitionOnImbalance<3>(out, success); }
