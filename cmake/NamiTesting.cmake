@@ -11,6 +11,7 @@ function(nami_add_unit_test name)
   add_executable(${name} ${ARG_SOURCES} ${PROJECT_SOURCE_DIR}/unit_tests/UnitTestMain.cpp)
   target_link_libraries(${name} PRIVATE ${ARG_DEPENDS} nami_trilinos)
   target_compile_definitions(${name} PRIVATE NAMI_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/unit_tests)
   nami_set_warnings(${name})
   foreach(np IN LISTS ARG_RANKS)
     add_test(NAME ${name}_np${np}

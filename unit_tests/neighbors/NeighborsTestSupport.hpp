@@ -8,20 +8,12 @@
 
 #include <Teuchos_Comm.hpp>
 
+#include "common/IdHash.hpp"
 #include "core/ParticleSet.hpp"
 #include "neighbors/ParticleDomain.hpp"
 #include "scene/ParticleBuilder.hpp"
 
 namespace nami::testing {
-
-inline double hashToUnit(std::uint64_t z)
-{
-  z += 0x9e3779b97f4a7c15ull;  // splitmix64
-  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
-  z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
-  z ^= z >> 31;
-  return static_cast<double>(z >> 11) * (1.0 / 9007199254740992.0);
-}
 
 /// Unit block [0,1]^Dim on a lattice of spacing dx, each point moved by up to
 /// `jitter` * dx (0 gives the exact lattice, 0.5 a random cloud).

@@ -12,6 +12,7 @@
 
 #include <Teuchos_Comm.hpp>
 
+#include "common/IdHash.hpp"
 #include "core/ParticleSet.hpp"
 #include "scene/ParticleBuilder.hpp"
 
@@ -22,15 +23,6 @@ constexpr double gravity = 9.81;
 // Wall particles carry a pressure no fluid reading may come near, so that any
 // wall contribution to a probe shows.
 constexpr double wallPressure = 1.0e9;
-
-inline double hashToUnit(std::uint64_t z)
-{
-  z += 0x9e3779b97f4a7c15ull;  // splitmix64, as in unit_tests/neighbors/NeighborsTestSupport.hpp
-  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
-  z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
-  z ^= z >> 31;
-  return static_cast<double>(z >> 11) * (1.0 / 9007199254740992.0);
-}
 
 /// Water columns [lower, upper] of spacing dx, each with its own free surface
 /// at upper[Dim-1], standing on three layers of wall particles below
