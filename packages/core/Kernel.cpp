@@ -54,31 +54,33 @@ Kernel<Dim>::Kernel(KernelType type, double smoothingLength)
 
 NAMI_INSTANTIATE_FOR_DIMENSIONS(Kernel)
 
-template <int Dim>
-double latticeSum(const Kernel<Dim>& kernel, double dx)
+namespace {
+// Sum of f(x0, r) * dx^Dim over the lattice points x_k of spacing dx within the
+// kernel support (x0 their first coordinate, r their distance to the origin).
+template <int Dim, class F>
+double sumOverLattice(const Kernel<Dim>& kernel, double dx, F&& f)
 {
   const int m = static_cast<int>(std::ceil(kernel.support() / dx));
   const int kMax = Dim == 3 ? m : 0;
   double sum = 0.0;
   for (int i = -m; i <= m; ++i)
     for (int j = -m; j <= m; ++j)
-      for (int k = -kMax; k <= kMax; ++k) sum += kernel.value(dx * std::sqrt(double(i * i + j * j + k * k)));
+      for (int k = -kMax; k <= kMax; ++k) sum += f(i * dx, dx * std::sqrt(double(i * i + j * j + k * k)));
   return sum * std::pow(dx, Dim);
+}
+}  // namespace
+
+template <int Dim>
+double latticeSum(const Kernel<Dim>& kernel, double dx)
+{
+  return sumOverLattice(kernel, dx, [&](double, double r) { return kernel.value(r); });
 }
 
 template <int Dim>
 double latticeGradientMoment(const Kernel<Dim>& kernel, double dx)
 {
-  const int m = static_cast<int>(std::ceil(kernel.support() / dx));
-  const int kMax = Dim == 3 ? m : 0;
-  double sum = 0.0;
-  for (int i = -m; i <= m; ++i)
-    for (int j = -m; j <= m; ++j)
-      for (int k = -kMax; k <= kMax; ++k) {
-        const double x0 = i * dx;
-        sum -= x0 * x0 * kernel.gradientFactor(dx * std::sqrt(double(i * i + j * j + k * k)));
-      }
-  return sum * std::pow(dx, Dim) / latticeSum(kernel, dx);
+  return sumOverLattice(kernel, dx, [&](double x0, double r) { return -x0 * x0 * kernel.gradientFactor(r); }) /
+         latticeSum(kernel, dx);
 }
 
 template double latticeGradientMoment<2>(const Kernel<2>&, double);

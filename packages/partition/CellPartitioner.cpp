@@ -6,8 +6,7 @@
 
 #include <Teuchos_Comm.hpp>
 
-#include "partition/detail/MetisPartitioner.hpp"
-#include "partition/detail/RcbPartitioner.hpp"
+#include "partition/detail/Backends.hpp"
 
 namespace nami {
 

@@ -1,4 +1,4 @@
-#include "partition/detail/MetisPartitioner.hpp"
+#include "partition/detail/Backends.hpp"
 
 #include <algorithm>
 #include <cmath>

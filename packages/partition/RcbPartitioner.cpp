@@ -1,4 +1,4 @@
-#include "partition/detail/RcbPartitioner.hpp"
+#include "partition/detail/Backends.hpp"
 
 #include <Teuchos_CommHelpers.hpp>
 #include <Teuchos_ParameterList.hpp>
