@@ -142,8 +142,17 @@ def check_bounds(case, row):
     return failures
 
 
-def write_csv(path, rows):
-    """One row per run: the run attributes, then every metric any row has."""
+def portable(text, out_dir):
+    """text with the runs folder (out_dir's grandparent) written as $OUT and
+    paths inside the repository relative to its root, for committed copies."""
+    out_root = str(Path(out_dir).parents[1])
+    return text.replace(out_root, "$OUT").replace(str(ROOT) + "/", "")
+
+
+def write_csv(path, rows, committed=False):
+    """One row per run: the run attributes, then every metric any row has.
+    committed: paths as portable() writes them (the report's copy), so that a
+    command runs as written from the repository root with OUT set."""
     metric_names = []
     for r in rows:
         for k in r["metrics"]:
@@ -155,7 +164,10 @@ def write_csv(path, rows):
         for r in rows:
             cells = [r.get(c) for c in RUN_COLUMNS] + [r["metrics"].get(m) for m in metric_names]
             text = ["" if c is None else (f"{c:.6g}" if isinstance(c, float) else str(c)) for c in cells]
-            f.write(",".join(text) + f",{r.get('out_dir', '')}" + ",\"" + r["command"].replace('"', "'") + "\"\n")
+            out_dir, command = r.get("out_dir", ""), r["command"]
+            if committed and out_dir:
+                out_dir, command = portable(out_dir, out_dir), portable(command, out_dir)
+            f.write(",".join(text) + f",{out_dir}" + ",\"" + command.replace('"', "'") + "\"\n")
 
 
 def read_csv(path):

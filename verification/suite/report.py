@@ -45,7 +45,8 @@ def observed_orders(rows, metric):
 def case_section(case, rows, doc_dir, fig_dir):
     lines = [f"## {case.TITLE}", "", f"Folder `verification/cases/{case.NAME}/`. Reference: {case.REFERENCE}", "",
              f"Made by `/usr/bin/python3 verification/run_suite.py --build build --cases {case.NAME}`; "
-             f"every run's driver command is in `results/{case.NAME}.csv`.", ""]
+             f"every run's driver command is in `results/{case.NAME}.csv` (run from the repository root; "
+             "`OUT` is the suite's `--out` folder, by default `build/verification-results`).", ""]
     doc = (case.__doc__ or "").strip()
     if doc:
         lines += [doc, ""]
@@ -91,7 +92,7 @@ def write_report(cases, rows_by_case, doc_dir, command_line):
     fig_dir = doc_dir / "figures"
     fig_dir.mkdir(parents=True, exist_ok=True)
     for case in cases:
-        write_csv(doc_dir / "results" / f"{case.NAME}.csv", rows_by_case[case.NAME])
+        write_csv(doc_dir / "results" / f"{case.NAME}.csv", rows_by_case[case.NAME], committed=True)
     runs = sum(len(v) for v in rows_by_case.values())
     wall = sum(r.get("wall_seconds") or 0.0 for v in rows_by_case.values() for r in v)
     lines = ["# Verification report", "",
