@@ -81,24 +81,26 @@ std::vector<double> WaterLevelGauges<Dim>::measure(const ParticleSet<Dim>& parti
       const auto& gauge = gauges_[g];
       const int begin = contributions.begin(g), end = contributions.end(g);
       if (begin == end) continue;
-      // Samples bottom + k step below top, then top itself. Searched from the
-      // top down: the first wet sample met is the highest one.
+      // Samples bottom + k step below top, then top itself, searched upward.
       const long long last = static_cast<long long>(std::ceil((gauge.top - gauge.bottom) / step));
       auto height = [&](long long k) {
         return k >= last ? gauge.top : std::min(gauge.bottom + static_cast<double>(k) * step, gauge.top);
       };
-      double above = 0.0;  // C at the sample above the current one
-      for (long long k = last; k >= 0; --k) {
+      bool wet = false;
+      double below = 0.0;  // C at the sample below the current one
+      double level = gauge.top;
+      for (long long k = 0; k <= last; ++k) {
         const double z = height(k);
         const double c = colour<Dim>(contributions, begin, end, gauge.horizontal, z, kernel);
         if (c >= surfaceColour) {
-          double level = z;
-          if (k < last) level += (c - surfaceColour) / (c - above) * (height(k + 1) - z);
-          depths[g] = level - gauge.bottom;
+          wet = true;
+        } else if (wet) {
+          level = height(k - 1) + (below - surfaceColour) / (below - c) * (z - height(k - 1));
           break;
         }
-        above = c;
+        below = c;
       }
+      if (wet) depths[g] = level - gauge.bottom;
     }
   }
   broadcastFromRoot(*particles.comm(), depths);

@@ -6,12 +6,17 @@
 //   C(z) = sum_f V_f W(|x_line(z) - x_f|),  V_f = m_f / rho_f, fluid particles only,
 //
 // is about 1 inside the fluid and falls to about 1/2 at a free surface. The
-// level is the highest point of [bottom, top] where C >= 1/2: C is sampled
-// on a step of h/4 and the crossing is refined by linear interpolation
-// between the highest sample with C >= 1/2 and the sample above it. Taking
-// the highest rather than the first crossing matters at the floor, where the
-// fluid-only C is itself only about 1/2. A single droplet (C about
-// V W(0) < 1/2 at the usual h/dx) does not count as water.
+// level is the top of the lowest wet stretch of [bottom, top]: C is sampled
+// upward on a step of h/4 from bottom, dry samples under the water are
+// skipped (at the floor the fluid-only C is itself only about 1/2), and the
+// level is where C first falls through 1/2 above the first sample with
+// C >= 1/2, refined by linear interpolation between that wet sample and the
+// dry one above it. Splash above the water column, separated from it by air,
+// is not water level: a droplet or sheet falling through the line does not
+// lift the reading, as it does not wet a wave gauge's wire to the floor.
+// A single droplet on a dry line (C about V W(0) < 1/2 at the usual h/dx)
+// does not count either; a sheet of splash over a dry line does, read from
+// the gauge's bottom.
 // Identical to the bit at any rank count (see ProbeContributions.hpp).
 #include <array>
 #include <string>

@@ -64,6 +64,19 @@ TEUCHOS_UNIT_TEST(WaterLevelGauges, Step2D)
   checkDepths(gauges.measure(*particles, kernel), {0.3, 0.6}, 0.5 * dx, out, success);
 }
 
+TEUCHOS_UNIT_TEST(WaterLevelGauges, SplashAboveTheWaterIsNotLevel2D)
+{
+  // A sheet four particles thick, 0.3 above the water, as splash falling
+  // through the line: the gauge reads the water column, not the sheet (the
+  // highest wet point would be 0.84).
+  const double dx = 0.01;
+  auto comm = Teuchos::DefaultComm<int>::getComm();
+  auto particles = testing::makeStillWater<2>(comm, {{{0.0, 0.0}, {1.0, 0.5}}, {{0.4, 0.8}, {0.6, 0.84}}}, dx);
+  const Kernel<2> kernel(KernelType::WendlandC2, 1.3 * dx);
+  const WaterLevelGauges<2> gauges({gauge<2>("under-sheet", {0.5}, 0.0, 1.0), gauge<2>("beside", {0.8}, 0.0, 1.0)});
+  checkDepths(gauges.measure(*particles, kernel), {0.5, 0.5}, 0.5 * dx, out, success);
+}
+
 TEUCHOS_UNIT_TEST(WaterLevelGauges, Block3D)
 {
   const double dx = 0.04;
