@@ -16,7 +16,8 @@ laminar viscosity only, the sensor-1 plateau is 39 % above the experiment's.
 Bounds (quick runs, H/dx = 40, both schemes; from the full runs with margin):
 impact time within 5 % of the experiment and plateau within 25 % (the
 acceptance criteria); EISPH-ISPH sensor-1 RMS <= 0.25 rho g H and plateau
-within 10 %; gauge RMS <= 0.25 H (measured 0.18-0.19).
+within 10 %; gauge RMS <= 0.12 H (measured 0.068-0.069; 0.18-0.21 before the
+gauges ignored splash above the water column).
 """
 import glob
 import os
@@ -121,7 +122,7 @@ def metrics(run, out_dir):
 
 
 PRIMARY = "pressure_rms"
-BOUNDS = {"s1_impact_error": 0.05, "s1_plateau_error": 0.25, "gauge_rms": 0.25, "vs_isph_s1_rms": 0.25,
+BOUNDS = {"s1_impact_error": 0.05, "s1_plateau_error": 0.25, "gauge_rms": 0.12, "vs_isph_s1_rms": 0.25,
           "vs_isph_s1_plateau": 0.10}
 
 

@@ -10,13 +10,16 @@ first gauge to rise must be H3, the one nearest the reservoir); the case
 checks the arrival order and swaps them.
 
 Bounds (quick run: EISPH at dx = 0.55/12 to 1 s): P1 impact time within 10 %
-(measured 4.9 %) and the RMS of gauges H2-H4 <= 0.1 H (measured 0.05 H). At
-this resolution the impact is resolved by a few particles only; peaks are
-reported, not bounded. H1, behind the box, is reported on its own: the
-gauge reads the highest point where the fluid colour function is 1/2
-(WaterLevelGauges.hpp), and the splash over the box and off the end wall
-reaches that line at t = 1 s (0.58 m against the experiment's 0.15 m at
-dx = 0.55/12), so its RMS (0.26 H) measures the splash, not the bore.
+(measured 4.9 %) and the RMS of gauges H2-H4 <= 0.06 H (measured 0.030 H;
+0.086 H before the gauges ignored splash above the water column). At this
+resolution the impact is resolved by a few particles only; peaks are
+reported, not bounded. H1, between the box and the end wall, is reported on
+its own: the splash over the box lands there as sheets before the bore
+arrives, and the gauge, which reads the top of the lowest wet stretch of its
+line (WaterLevelGauges.hpp), counts a sheet over the dry floor as water from
+the floor up. At dx = 0.55/12 and t = 0.9-1.0 s it reads 0.57-0.68 m
+(EISPH) and up to 0.38 m (ISPH), where the experiment's gauge reads
+0-0.15 m, so its RMS (0.29-0.40 H) measures the splash, not the bore.
 """
 import os
 from pathlib import Path
@@ -94,7 +97,7 @@ def metrics(run, out_dir):
 
 
 PRIMARY = "pressure_rms"
-BOUNDS = {"P1_impact_error": 0.10, "gauge_rms_H2_H4": 0.10}
+BOUNDS = {"P1_impact_error": 0.10, "gauge_rms_H2_H4": 0.06}
 
 
 def figures(rows, fig_dir):
