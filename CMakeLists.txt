@@ -33,6 +33,9 @@ add_subdirectory(drivers)
 if(NAMI_BUILD_TESTS)
   add_subdirectory(unit_tests)
   add_subdirectory(verification)
+  # The tree follows .clang-format; drift fails the test run (and so CI).
+  add_test(NAME style_clang_format COMMAND ${PROJECT_SOURCE_DIR}/scripts/check-format.sh)
+  set_tests_properties(style_clang_format PROPERTIES LABELS style)
 endif()
 
 include(NamiExport)

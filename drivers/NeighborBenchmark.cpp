@@ -16,8 +16,8 @@
 #include <Teuchos_GlobalMPISession.hpp>
 #include <Teuchos_TimeMonitor.hpp>
 
-#include "core/PeakMemory.hpp"
 #include "core/Kernel.hpp"
+#include "core/PeakMemory.hpp"
 #include "neighbors/ParticleDomain.hpp"
 #include "operators/SummationDensity.hpp"
 #include "scene/ParticleBuilder.hpp"
@@ -35,7 +35,10 @@ struct Options {
   std::string partition = "METIS";
 };
 
-double seconds(Clock::time_point a, Clock::time_point b) { return std::chrono::duration<double>(b - a).count(); }
+double seconds(Clock::time_point a, Clock::time_point b)
+{
+  return std::chrono::duration<double>(b - a).count();
+}
 
 // Slowest rank's time, the one that sets the pace.
 double slowest(const Teuchos::Comm<int>& comm, double t)
@@ -111,20 +114,28 @@ int main(int argc, char* argv[])
   Options opt;
   for (int i = 1; i + 1 < argc; i += 2) {
     const std::string key = argv[i], value = argv[i + 1];
-    if (key == "--dim") opt.dim = std::atoi(value.c_str());
-    else if (key == "--particles") opt.particles = std::atof(value.c_str());
-    else if (key == "--repeat") opt.repeat = std::atoi(value.c_str());
-    else if (key == "--h-over-dx") opt.hOverDx = std::atof(value.c_str());
-    else if (key == "--kernel") opt.kernel = value;
-    else if (key == "--partition") opt.partition = value;
+    if (key == "--dim")
+      opt.dim = std::atoi(value.c_str());
+    else if (key == "--particles")
+      opt.particles = std::atof(value.c_str());
+    else if (key == "--repeat")
+      opt.repeat = std::atoi(value.c_str());
+    else if (key == "--h-over-dx")
+      opt.hOverDx = std::atof(value.c_str());
+    else if (key == "--kernel")
+      opt.kernel = value;
+    else if (key == "--partition")
+      opt.partition = value;
     else {
       std::fprintf(stderr, "unknown option %s; accepted: --dim --particles --repeat --h-over-dx --kernel --partition\n",
                    key.c_str());
       return 2;
     }
   }
-  if (opt.dim == 2) run<2>(opt);
-  else if (opt.dim == 3) run<3>(opt);
+  if (opt.dim == 2)
+    run<2>(opt);
+  else if (opt.dim == 3)
+    run<3>(opt);
   else {
     std::fprintf(stderr, "--dim must be 2 or 3\n");
     return 2;

@@ -57,7 +57,8 @@ Arguments parse(int argc, char* argv[])
       throw nami::InputError("more than one input file given ('" + args.input + "', '" + a + "')\n" + usage);
     }
   }
-  if (args.input.empty() && args.printDefaults == 0) throw nami::InputError(std::string("no input file given\n") + usage);
+  if (args.input.empty() && args.printDefaults == 0)
+    throw nami::InputError(std::string("no input file given\n") + usage);
   return args;
 }
 }  // namespace

@@ -82,8 +82,7 @@ std::uint64_t CellGrid<Dim>::mortonKey(const Index& c) const
   constexpr int bits = 64 / Dim;
   std::uint64_t key = 0;
   for (int b = 0; b < bits; ++b)
-    for (int a = 0; a < Dim; ++a)
-      key |= ((static_cast<std::uint64_t>(c[a]) >> b) & 1u) << (b * Dim + a);
+    for (int a = 0; a < Dim; ++a) key |= ((static_cast<std::uint64_t>(c[a]) >> b) & 1u) << (b * Dim + a);
   return key;
 }
 

@@ -13,14 +13,20 @@ double normalisation(KernelType type, int dim)
 {
   const double pi = M_PI;
   switch (type) {
-    case KernelType::CubicSpline: return dim == 2 ? 10.0 / (7.0 * pi) : 1.0 / pi;
-    case KernelType::WendlandC2: return dim == 2 ? 7.0 / (4.0 * pi) : 21.0 / (16.0 * pi);
-    case KernelType::QuinticSpline: return dim == 2 ? 7.0 / (478.0 * pi) : 1.0 / (120.0 * pi);
+    case KernelType::CubicSpline:
+      return dim == 2 ? 10.0 / (7.0 * pi) : 1.0 / pi;
+    case KernelType::WendlandC2:
+      return dim == 2 ? 7.0 / (4.0 * pi) : 21.0 / (16.0 * pi);
+    case KernelType::QuinticSpline:
+      return dim == 2 ? 7.0 / (478.0 * pi) : 1.0 / (120.0 * pi);
   }
   return 0.0;
 }
 
-double supportRatioOf(KernelType type) { return type == KernelType::QuinticSpline ? 3.0 : 2.0; }
+double supportRatioOf(KernelType type)
+{
+  return type == KernelType::QuinticSpline ? 3.0 : 2.0;
+}
 }  // namespace
 
 const std::vector<std::string>& kernelTypeNames()
@@ -38,7 +44,10 @@ KernelType kernelTypeFromName(const std::string& name)
                               "\"; accepted: \"Cubic Spline\", \"Wendland C2\", \"Quintic Spline\"");
 }
 
-const std::string& kernelTypeName(KernelType type) { return kernelTypeNames().at(static_cast<std::size_t>(type)); }
+const std::string& kernelTypeName(KernelType type)
+{
+  return kernelTypeNames().at(static_cast<std::size_t>(type));
+}
 
 template <int Dim>
 Kernel<Dim>::Kernel(KernelType type, double smoothingLength)

@@ -9,11 +9,11 @@
 namespace nami {
 
 struct Redistribution {
-  std::vector<GlobalId> owned;     ///< new owned IDs, in storage order
-  std::vector<int> ownedSource;    ///< rank that owns each of them before the change
-  std::vector<GlobalId> ghosts;    ///< new ghost IDs, in storage order (blocked by owner)
-  std::vector<int> ghostOwner;     ///< rank that owns each ghost after the change
-  std::vector<int> ghostSource;    ///< rank that owns each ghost before the change
+  std::vector<GlobalId> owned;   ///< new owned IDs, in storage order
+  std::vector<int> ownedSource;  ///< rank that owns each of them before the change
+  std::vector<GlobalId> ghosts;  ///< new ghost IDs, in storage order (blocked by owner)
+  std::vector<int> ghostOwner;   ///< rank that owns each ghost after the change
+  std::vector<int> ghostSource;  ///< rank that owns each ghost before the change
 };
 
 }  // namespace nami

@@ -9,22 +9,46 @@ namespace nami::tpetra {
 
 #if TRILINOS_MAJOR_MINOR_VERSION >= 130400
 template <class Map>
-auto localNumElements(const Map& map) { return map.getLocalNumElements(); }
+auto localNumElements(const Map& map)
+{
+  return map.getLocalNumElements();
+}
 template <class Map>
-auto localElementList(const Map& map) { return map.getLocalElementList(); }
+auto localElementList(const Map& map)
+{
+  return map.getLocalElementList();
+}
 template <class Matrix>
-auto localNumRows(const Matrix& matrix) { return matrix.getLocalNumRows(); }
+auto localNumRows(const Matrix& matrix)
+{
+  return matrix.getLocalNumRows();
+}
 template <class Matrix>
-auto localNumEntries(const Matrix& matrix) { return matrix.getLocalNumEntries(); }
+auto localNumEntries(const Matrix& matrix)
+{
+  return matrix.getLocalNumEntries();
+}
 #else
 template <class Map>
-auto localNumElements(const Map& map) { return map.getNodeNumElements(); }
+auto localNumElements(const Map& map)
+{
+  return map.getNodeNumElements();
+}
 template <class Map>
-auto localElementList(const Map& map) { return map.getNodeElementList(); }
+auto localElementList(const Map& map)
+{
+  return map.getNodeElementList();
+}
 template <class Matrix>
-auto localNumRows(const Matrix& matrix) { return matrix.getNodeNumRows(); }
+auto localNumRows(const Matrix& matrix)
+{
+  return matrix.getNodeNumRows();
+}
 template <class Matrix>
-auto localNumEntries(const Matrix& matrix) { return matrix.getNodeNumEntries(); }
+auto localNumEntries(const Matrix& matrix)
+{
+  return matrix.getNodeNumEntries();
+}
 #endif
 
 }  // namespace nami::tpetra

@@ -3,9 +3,9 @@
 // parameter and sublist preceded by a comment with its doc string and what it
 // accepts: the documented starting point of a user's input. readInputFile
 // reads it back and validateInput accepts it unchanged, with the same values.
+#include <Teuchos_ParameterList.hpp>
 #include <ostream>
 #include <string>
-#include <Teuchos_ParameterList.hpp>
 
 namespace nami {
 

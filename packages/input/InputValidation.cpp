@@ -1,15 +1,15 @@
 #include "input/InputValidation.hpp"
 
+#include <Teuchos_FileInputSource.hpp>
+#include <Teuchos_ParameterListExceptions.hpp>
+#include <Teuchos_StandardParameterEntryValidators.hpp>
+#include <Teuchos_XMLParameterListReader.hpp>
 #include <algorithm>
 #include <cctype>
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
 #include <set>
-#include <Teuchos_FileInputSource.hpp>
-#include <Teuchos_ParameterListExceptions.hpp>
-#include <Teuchos_StandardParameterEntryValidators.hpp>
-#include <Teuchos_XMLParameterListReader.hpp>
 
 #include "input/ParameterSpec.hpp"
 #include "input/PointValidator.hpp"
@@ -28,7 +28,10 @@ std::string joined(const std::vector<std::string>& lines)
   return text;
 }
 
-std::string inQuotes(const std::string& text) { return "'" + text + "'"; }
+std::string inQuotes(const std::string& text)
+{
+  return "'" + text + "'";
+}
 
 const ParameterList& listOf(const ParameterEntry& entry)
 {
@@ -50,8 +53,8 @@ std::size_t editDistance(const std::string& a, const std::string& b)
     row[0] = i;
     for (std::size_t j = 1; j <= b.size(); ++j) {
       const std::size_t above = row[j];
-      const bool same = std::tolower(static_cast<unsigned char>(a[i - 1])) ==
-                        std::tolower(static_cast<unsigned char>(b[j - 1]));
+      const bool same =
+          std::tolower(static_cast<unsigned char>(a[i - 1])) == std::tolower(static_cast<unsigned char>(b[j - 1]));
       row[j] = std::min({above + 1, row[j - 1] + 1, diagonal + (same ? 0 : 1)});
       diagonal = above;
     }

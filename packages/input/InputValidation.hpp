@@ -3,11 +3,11 @@
 // the parameters the components declare (ParameterSpec.hpp) before anything
 // is allocated, and every problem is reported at once, each by its full path
 // ("Nami/Scene/Particle Spacing"), so that a user fixes the input in one go.
+#include <Teuchos_ParameterList.hpp>
+#include <Teuchos_RCP.hpp>
 #include <stdexcept>
 #include <string>
 #include <vector>
-#include <Teuchos_ParameterList.hpp>
-#include <Teuchos_RCP.hpp>
 
 namespace nami {
 

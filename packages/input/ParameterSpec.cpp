@@ -1,10 +1,10 @@
 #include "input/ParameterSpec.hpp"
 
+#include <Teuchos_ParameterListExceptions.hpp>
+#include <Teuchos_StandardParameterEntryValidators.hpp>
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
-#include <Teuchos_ParameterListExceptions.hpp>
-#include <Teuchos_StandardParameterEntryValidators.hpp>
 
 #include "input/PointValidator.hpp"
 
@@ -57,8 +57,8 @@ void addPoint(Teuchos::ParameterList& list, const std::string& name, const Teuch
 {
   requireDefault(defaultValue.size() == size, name, "default does not have " + std::to_string(size) + " entries");
   // Teuchos' XML reader cannot read inf or nan inside an array back.
-  requireDefault(std::all_of(defaultValue.begin(), defaultValue.end(), [](double x) { return std::isfinite(x); }),
-                 name, "default has a non-finite entry");
+  requireDefault(std::all_of(defaultValue.begin(), defaultValue.end(), [](double x) { return std::isfinite(x); }), name,
+                 "default has a non-finite entry");
   list.set(name, defaultValue, doc, Teuchos::rcp(new PointValidator(size)));
 }
 
@@ -68,8 +68,8 @@ void addPointList(Teuchos::ParameterList& list, const std::string& name, const T
   auto validator = Teuchos::rcp(new PointValidator(size, true));
   requireDefault(validator->acceptsLength(defaultValue.size()), name,
                  "default does not have a multiple of " + std::to_string(size) + " entries");
-  requireDefault(std::all_of(defaultValue.begin(), defaultValue.end(), [](double x) { return std::isfinite(x); }),
-                 name, "default has a non-finite entry");
+  requireDefault(std::all_of(defaultValue.begin(), defaultValue.end(), [](double x) { return std::isfinite(x); }), name,
+                 "default has a non-finite entry");
   list.set(name, defaultValue, doc, validator);
 }
 
@@ -78,7 +78,10 @@ Teuchos::ParameterList& addSublist(Teuchos::ParameterList& list, const std::stri
   return list.sublist(name, false, doc);
 }
 
-void markFreeForm(Teuchos::ParameterList& sublist) { sublist.disableRecursiveValidation(); }
+void markFreeForm(Teuchos::ParameterList& sublist)
+{
+  sublist.disableRecursiveValidation();
+}
 
 bool isFreeForm(const Teuchos::ParameterList& validSublist)
 {

@@ -5,10 +5,10 @@
 // whole run's input against it and writeDocumentedDefaults (DefaultsWriter.hpp)
 // can document it. A default that its own validator rejects is a programming
 // error and throws std::invalid_argument at declaration.
-#include <string>
-#include <vector>
 #include <Teuchos_Array.hpp>
 #include <Teuchos_ParameterList.hpp>
+#include <string>
+#include <vector>
 
 namespace nami {
 

@@ -1,11 +1,11 @@
 #include "input/PointValidator.hpp"
 
-#include <ostream>
-#include <stdexcept>
 #include <Teuchos_Array.hpp>
 #include <Teuchos_ParameterEntry.hpp>
 #include <Teuchos_ParameterListExceptions.hpp>
 #include <Teuchos_StrUtils.hpp>
+#include <ostream>
+#include <stdexcept>
 
 namespace nami {
 
@@ -27,7 +27,10 @@ std::string PointValidator::lengthText() const
          " per point), written {x1,y1,x2,y2,...}";
 }
 
-const std::string PointValidator::getXMLTypeName() const { return "PointValidator"; }
+const std::string PointValidator::getXMLTypeName() const
+{
+  return "PointValidator";
+}
 
 void PointValidator::printDoc(const std::string& docString, std::ostream& out) const
 {
@@ -35,7 +38,10 @@ void PointValidator::printDoc(const std::string& docString, std::ostream& out) c
   out << "#   " << lengthText() << "\n";
 }
 
-Teuchos::ParameterEntryValidator::ValidStringsList PointValidator::validStringValues() const { return Teuchos::null; }
+Teuchos::ParameterEntryValidator::ValidStringsList PointValidator::validStringValues() const
+{
+  return Teuchos::null;
+}
 
 void PointValidator::validate(const Teuchos::ParameterEntry& entry, const std::string& paramName,
                               const std::string& sublistName) const
@@ -47,8 +53,7 @@ void PointValidator::validate(const Teuchos::ParameterEntry& entry, const std::s
   const auto length = Teuchos::any_cast<Teuchos::Array<double>>(value).size();
   if (!acceptsLength(length))
     throw Teuchos::Exceptions::InvalidParameterValue("parameter '" + paramName + "' in sublist '" + sublistName +
-                                                     "' must have " + lengthText() + ", not " +
-                                                     std::to_string(length));
+                                                     "' must have " + lengthText() + ", not " + std::to_string(length));
 }
 
 }  // namespace nami

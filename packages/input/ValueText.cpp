@@ -1,5 +1,7 @@
 #include "input/ValueText.hpp"
 
+#include <Teuchos_Array.hpp>
+#include <Teuchos_StandardParameterEntryValidators.hpp>
 #include <algorithm>
 #include <cctype>
 #include <cerrno>
@@ -9,16 +11,20 @@
 #include <cstdlib>
 #include <limits>
 #include <sstream>
-#include <Teuchos_Array.hpp>
-#include <Teuchos_StandardParameterEntryValidators.hpp>
 
 #include "input/PointValidator.hpp"
 
 namespace nami {
 namespace {
 
-std::string boundText(double value) { return numberText(value); }
-std::string boundText(int value) { return std::to_string(value); }
+std::string boundText(double value)
+{
+  return numberText(value);
+}
+std::string boundText(int value)
+{
+  return std::to_string(value);
+}
 
 // "[0, 1]", "[0, inf)", "(-inf, 1]": an end at the type's limit is open.
 template <class T>
@@ -125,8 +131,7 @@ std::string acceptedText(const Teuchos::ParameterEntry& validEntry)
       return "numbers in " + rangeText(*range);
     if (const auto range = dynamic_cast<const Teuchos::EnhancedNumberValidator<int>*>(validator))
       return "integers in " + rangeText(*range);
-    if (const auto point = dynamic_cast<const PointValidator*>(validator))
-      return point->lengthText();
+    if (const auto point = dynamic_cast<const PointValidator*>(validator)) return point->lengthText();
   }
   if (validEntry.getAny(false).type() == typeid(bool)) return "true or false";
   return "";

@@ -4,9 +4,9 @@
 // form that reads back as the same double, so that a written input
 // reproduces the defaults exactly; reading is strict, since Teuchos' XML
 // reader turns "0.O1" into 0 without complaint.
+#include <Teuchos_ParameterEntry.hpp>
 #include <optional>
 #include <string>
-#include <Teuchos_ParameterEntry.hpp>
 
 namespace nami {
 

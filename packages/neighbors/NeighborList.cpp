@@ -201,8 +201,8 @@ void NeighborList<Dim>::build(const ParticleSet<Dim>& particles, const CellGrid<
   offsets_.assign(1, 0);
   offsets_.reserve(numOwned + 1);
   indices_.clear();
-  const SortedCells cells{localCell.data(), cellStart.data(), sorted.data(), sortedX.data(), runs.data(),
-                          static_cast<int>(runs.size())};
+  const SortedCells cells{localCell.data(), cellStart.data(), sorted.data(),
+                          sortedX.data(),   runs.data(),      static_cast<int>(runs.size())};
   withDisplacement(box_, [&](auto displacement) {
     searchRows<Dim>(numOwned, x, cells, radius * radius, displacement, offsets_, indices_);
   });

@@ -24,7 +24,7 @@ namespace nami {
 
 template <int Dim>
 struct DomainSettings {
-  Point<Dim> lower{};            ///< domain box; particles leaving it are removed
+  Point<Dim> lower{};  ///< domain box; particles leaving it are removed
   Point<Dim> upper{};
   std::array<bool, Dim> periodic{};  ///< axes whose faces wrap around (period upper - lower)
   double support = 0.0;              ///< kernel support radius

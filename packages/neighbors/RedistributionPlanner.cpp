@@ -77,9 +77,8 @@ RedistributionResult<Dim> planRedistribution(const ParticleSet<Dim>& particles, 
   std::sort(received.begin(), ownedEnd, [](const Record& a, const Record& b) {
     return a.cellKey != b.cellKey ? a.cellKey < b.cellKey : a.id < b.id;
   });
-  std::sort(ownedEnd, received.end(), [](const Record& a, const Record& b) {
-    return a.owner != b.owner ? a.owner < b.owner : a.id < b.id;
-  });
+  std::sort(ownedEnd, received.end(),
+            [](const Record& a, const Record& b) { return a.owner != b.owner ? a.owner < b.owner : a.id < b.id; });
 
   Redistribution& plan = result.plan;
   for (auto it = received.begin(); it != ownedEnd; ++it) {
@@ -94,7 +93,9 @@ RedistributionResult<Dim> planRedistribution(const ParticleSet<Dim>& particles, 
   return result;
 }
 
-template RedistributionResult<2> planRedistribution<2>(const ParticleSet<2>&, const CellGrid<2>&, const std::vector<int>&);
-template RedistributionResult<3> planRedistribution<3>(const ParticleSet<3>&, const CellGrid<3>&, const std::vector<int>&);
+template RedistributionResult<2> planRedistribution<2>(const ParticleSet<2>&, const CellGrid<2>&,
+                                                       const std::vector<int>&);
+template RedistributionResult<3> planRedistribution<3>(const ParticleSet<3>&, const CellGrid<3>&,
+                                                       const std::vector<int>&);
 
 }  // namespace nami

@@ -25,9 +25,9 @@ inline const std::string eddyViscosity = "eddy viscosity";
 /// The model's constants: nu_t = (coefficient spacing)^2 |S|, with the SPH
 /// velocity gradient scaled by gradientScale.
 struct SmagorinskyModel {
-  double coefficient = 0.12;  ///< C_s
-  double spacing = 0.0;       ///< dx, the filter width
-  double gradientScale = 1.0; ///< 1 / latticeGradientMoment
+  double coefficient = 0.12;   ///< C_s
+  double spacing = 0.0;        ///< dx, the filter width
+  double gradientScale = 1.0;  ///< 1 / latticeGradientMoment
 };
 
 /// nu_t of one particle from its unscaled SPH gradient grad[a][b] = sum_j V_j (u_j - u_i)_a (r_ij)_b F_ij.

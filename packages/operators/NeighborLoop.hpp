@@ -18,8 +18,13 @@ template <int Dim>
 class NeighborLoop {
  public:
   NeighborLoop(const NeighborList<Dim>& list, ConstFieldView position, const Kernel<Dim>& kernel)
-      : offsets_(list.offsets()), indices_(list.indices()), box_(list.box()), periodic_(box_.any()),
-        x_(position), kernel_(kernel), support2_(kernel.support() * kernel.support())
+      : offsets_(list.offsets()),
+        indices_(list.indices()),
+        box_(list.box()),
+        periodic_(box_.any()),
+        x_(position),
+        kernel_(kernel),
+        support2_(kernel.support() * kernel.support())
   {
   }
 
@@ -64,8 +69,10 @@ class NeighborLoop {
   void forEachNearby(int i, Select& select, const Visit& visit) const
   {
     // withDisplacement's choice, made once for the loop rather than per row.
-    if (periodic_) forEachNearbyWith(i, NearestImage<Dim>{&box_}, select, visit);
-    else forEachNearbyWith(i, OpenDisplacement{}, select, visit);
+    if (periodic_)
+      forEachNearbyWith(i, NearestImage<Dim>{&box_}, select, visit);
+    else
+      forEachNearbyWith(i, OpenDisplacement{}, select, visit);
   }
 
   template <class Displacement, class Select, class Visit>

@@ -33,10 +33,10 @@ enum class PressureRow : unsigned char { Fluid, Surface, Boundary };
 
 template <int Dim>
 struct PressurePoissonSettings {
-  double referenceDensity = 1000.0;  ///< rho0
-  double densityRelaxation = 0.0;    ///< alpha of eq. (9)
-  double etaSquaredFactor = 0.01;    ///< eta^2 = factor * h^2
-  double surfaceDensityRatio = 0.95; ///< beta: fluid with rho < beta rho0 is surface
+  double referenceDensity = 1000.0;   ///< rho0
+  double densityRelaxation = 0.0;     ///< alpha of eq. (9)
+  double etaSquaredFactor = 0.01;     ///< eta^2 = factor * h^2
+  double surfaceDensityRatio = 0.95;  ///< beta: fluid with rho < beta rho0 is surface
   Point<Dim> gravity{};
 };
 

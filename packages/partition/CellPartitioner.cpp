@@ -53,8 +53,10 @@ std::vector<int> partitionCells(PartitionMethod method, const CellGrid<Dim>& gri
   const std::vector<double> unitWeights(total > 0.0 ? 0 : cellWeights.size(), 1.0);
   const std::vector<double>& weights = total > 0.0 ? cellWeights : unitWeights;
   switch (method) {
-    case PartitionMethod::Metis: return detail::metisPartitionCells(grid, weights, comm);
-    case PartitionMethod::Rcb: return detail::rcbPartitionCells(grid, weights, comm);
+    case PartitionMethod::Metis:
+      return detail::metisPartitionCells(grid, weights, comm);
+    case PartitionMethod::Rcb:
+      return detail::rcbPartitionCells(grid, weights, comm);
   }
   throw std::invalid_argument("partitionCells: unknown partition method");
 }

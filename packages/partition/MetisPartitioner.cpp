@@ -6,8 +6,8 @@
 #include <stdexcept>
 #include <string>
 
-#include <Teuchos_CommHelpers.hpp>
 #include <metis.h>
+#include <Teuchos_CommHelpers.hpp>
 
 namespace nami::detail {
 
@@ -83,8 +83,7 @@ std::vector<int> metisPartitionCells(const CellGrid<Dim>& grid, const std::vecto
     for (std::size_t c = 0; c < part.size(); ++c) owner[c] = static_cast<int>(part[c]);
   }
   Teuchos::broadcast<int, int>(*comm, 0, 1, &status);
-  if (status != METIS_OK)
-    throw std::runtime_error("METIS_PartGraphKway failed with status " + std::to_string(status));
+  if (status != METIS_OK) throw std::runtime_error("METIS_PartGraphKway failed with status " + std::to_string(status));
   Teuchos::broadcast<int, int>(*comm, 0, static_cast<int>(owner.size()), owner.data());
   return owner;
 }

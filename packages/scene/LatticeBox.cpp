@@ -14,8 +14,8 @@ LatticeBox<Dim>::LatticeBox(const Point<Dim>& lower, const Point<Dim>& upper, do
   for (int a = 0; a < Dim; ++a) {
     const double cells = std::round((upper[a] - lower[a]) / spacing);
     if (!(cells >= 1.0))
-      throw std::invalid_argument("lattice box: extent on axis " + std::to_string(a) + " holds no particle at spacing " +
-                                  std::to_string(spacing));
+      throw std::invalid_argument("lattice box: extent on axis " + std::to_string(a) +
+                                  " holds no particle at spacing " + std::to_string(spacing));
     shape_[a] = static_cast<GlobalId>(cells);
     count_ *= shape_[a];
   }

@@ -50,7 +50,10 @@ void declareSceneParameters(Teuchos::ParameterList& valid, int dim)
   declareExtraParticleParameters(scene, dim);
 }
 
-double particleSpacing(const Teuchos::ParameterList& sceneList) { return sceneList.get<double>("Particle Spacing"); }
+double particleSpacing(const Teuchos::ParameterList& sceneList)
+{
+  return sceneList.get<double>("Particle Spacing");
+}
 
 double referenceDensity(const Teuchos::ParameterList& sceneList)
 {
@@ -94,8 +97,10 @@ std::unique_ptr<ParticleSet<Dim>> buildScene(const Teuchos::RCP<const Teuchos::C
   const std::string type = sceneList.get<std::string>("Type");
   const bool exactPressure = sceneList.get<std::string>("Initial Pressure") == "Exact";
   if (exactPressure && type != "Drop")
-    throw InputError("parameter 'Nami/Scene/Initial Pressure' = 'Exact' needs a scene with an exact solution, and "
-                     "Type '" + type + "' has none; accepted with Type 'Drop' only");
+    throw InputError(
+        "parameter 'Nami/Scene/Initial Pressure' = 'Exact' needs a scene with an exact solution, and "
+        "Type '" +
+        type + "' has none; accepted with Type 'Drop' only");
   std::vector<LatticeBox<Dim>> boxes;
   DropSettings<Dim> drop;
   if (type == "Block") {

@@ -23,8 +23,8 @@ void appendSlab(std::vector<LatticeBox<Dim>>& boxes, Point<Dim> lo, Point<Dim> h
 }  // namespace
 
 template <int Dim>
-void appendTankWalls(std::vector<LatticeBox<Dim>>& boxes, const Point<Dim>& lower, const Point<Dim>& upper,
-                     int layers, double dx)
+void appendTankWalls(std::vector<LatticeBox<Dim>>& boxes, const Point<Dim>& lower, const Point<Dim>& upper, int layers,
+                     double dx)
 {
   constexpr int up = Dim - 1;
   const double t = layers * dx;

@@ -10,8 +10,8 @@
 namespace nami {
 
 template <int Dim>
-void appendTankWalls(std::vector<LatticeBox<Dim>>& boxes, const Point<Dim>& lower, const Point<Dim>& upper,
-                     int layers, double dx);
+void appendTankWalls(std::vector<LatticeBox<Dim>>& boxes, const Point<Dim>& lower, const Point<Dim>& upper, int layers,
+                     double dx);
 
 /// A solid box (an obstacle standing in the flow): its outer layer of kind
 /// Wall, its inside Dummy.

@@ -44,8 +44,12 @@ PressureSolveStats EisphSolver<Dim>::solve(ParticleSet<Dim>& particles, Particle
           next_[i] = clampNegative_ ? std::max(value, 0.0) : value;
           break;
         }
-        case PressureRow::Surface: next_[i] = 0.0; break;
-        case PressureRow::Boundary: next_[i] = p(i); break;
+        case PressureRow::Surface:
+          next_[i] = 0.0;
+          break;
+        case PressureRow::Boundary:
+          next_[i] = p(i);
+          break;
       }
     }
     for (int i = 0; i < n; ++i) p(i) = next_[i];

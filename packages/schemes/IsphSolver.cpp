@@ -95,7 +95,7 @@ void IsphSolver<Dim>::Trilinos::buildPattern(const ParticleSet<Dim>& particles, 
 
 template <int Dim>
 void IsphSolver<Dim>::Trilinos::assemble(const NeighborList<Dim>& list, const PressurePoisson<Dim>& rows,
-                                        ConstFieldView pressure)
+                                         ConstFieldView pressure)
 {
   // The values go straight into the fill-complete matrix's own storage: the
   // pattern is unchanged, so no resumeFill/fillComplete is needed, and apply()
@@ -133,7 +133,8 @@ void IsphSolver<Dim>::Trilinos::assemble(const NeighborList<Dim>& list, const Pr
         }
         break;
       }
-      case PressureRow::Surface: break;
+      case PressureRow::Surface:
+        break;
       case PressureRow::Boundary:
         // Wall and dummy pressures enter the solve as known values (their
         // current ones) and are extrapolated from the new fluid pressure

@@ -14,13 +14,16 @@
 namespace nami {
 
 namespace {
-Teuchos::Time& timer(const char* phase) { return *Teuchos::TimeMonitor::getNewTimer(phase); }
+Teuchos::Time& timer(const char* phase)
+{
+  return *Teuchos::TimeMonitor::getNewTimer(phase);
+}
 constexpr double fluidKind = static_cast<double>(ParticleKind::Fluid);
 }  // namespace
 
 template <int Dim>
-ProjectionStep<Dim>::ProjectionStep(ParticleSet<Dim>& particles, ParticleDomain<Dim>& domain,
-                                    const Kernel<Dim>& kernel, const ProjectionSettings<Dim>& settings,
+ProjectionStep<Dim>::ProjectionStep(ParticleSet<Dim>& particles, ParticleDomain<Dim>& domain, const Kernel<Dim>& kernel,
+                                    const ProjectionSettings<Dim>& settings,
                                     std::unique_ptr<PressureSolver<Dim>> solver)
     : particles_(particles),
       domain_(domain),
@@ -95,8 +98,8 @@ void ProjectionStep<Dim>::predictVelocity(double dt)
     const NeighborLoop<Dim> loop(domain_.neighbors(), particles_.field(fields::position), kernel_);
     const double eta2 = settings_.poisson.etaSquaredFactor * kernel_.smoothingLength() * kernel_.smoothingLength();
     if (turbulent())
-      largestEddyViscosity_ = addTurbulentViscousVelocityChange(particles_, loop, settings_.kinematicViscosity, eta2,
-                                                                dt, smagorinsky());
+      largestEddyViscosity_ =
+          addTurbulentViscousVelocityChange(particles_, loop, settings_.kinematicViscosity, eta2, dt, smagorinsky());
     else
       addViscousVelocityChange(particles_, loop, settings_.kinematicViscosity, eta2, dt);
   }

@@ -41,7 +41,10 @@ void declareSchemeParameters(Teuchos::ParameterList& valid)
   markFreeForm(preconditioner);
 }
 
-std::string schemeName(const Teuchos::ParameterList& schemeList) { return schemeList.get<std::string>("Name"); }
+std::string schemeName(const Teuchos::ParameterList& schemeList)
+{
+  return schemeList.get<std::string>("Name");
+}
 
 template <int Dim>
 std::unique_ptr<PressureSolver<Dim>> makePressureSolver(const Teuchos::ParameterList& schemeList)

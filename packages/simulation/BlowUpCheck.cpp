@@ -63,9 +63,12 @@ BlowUp checkForBlowUp(const ParticleSet<Dim>& particles, const BlowUpBounds& bou
     id = particles.id(i);
     double speed2 = 0.0;
     for (int a = 0; a < Dim; ++a) speed2 += u(i, a) * u(i, a);
-    if (severity == 3) os << "non-finite value";
-    else if (severity == 2) os << "speed " << std::sqrt(speed2) << " m/s above the bound " << bounds.maxSpeed;
-    else os << "density " << rho(i) << " kg/m^3 above the bound " << bounds.maxDensity;
+    if (severity == 3)
+      os << "non-finite value";
+    else if (severity == 2)
+      os << "speed " << std::sqrt(speed2) << " m/s above the bound " << bounds.maxSpeed;
+    else
+      os << "density " << rho(i) << " kg/m^3 above the bound " << bounds.maxDensity;
     os << " at (";
     for (int a = 0; a < Dim; ++a) os << (a ? ", " : "") << x(i, a);
     os << "), pressure " << p(i) << " Pa";

@@ -52,8 +52,7 @@ Teuchos::RCP<Teuchos::ParameterList> loadInput(const std::string& path, const st
   auto input = readInputFile(path);
   // A "Dimension=3" override changes the schema the others are read against.
   for (const auto& assignment : overrides)
-    if (assignment.rfind(std::string(dimensionName) + "=", 0) == 0)
-      applyOverride(*input, *validInput(2), assignment);
+    if (assignment.rfind(std::string(dimensionName) + "=", 0) == 0) applyOverride(*input, *validInput(2), assignment);
   const auto valid = validInput(dimensionOf(*input));
   for (const auto& assignment : overrides) applyOverride(*input, *valid, assignment);
   validateInput(*input, *valid);

@@ -60,7 +60,8 @@ void requireSceneFitsPeriodicAxes(const DomainSettings<Dim>& domain, const Teuch
     os << parameter << ": on the periodic axis " << axisLetters[a] << " the lattice of 'Nami/Scene/Block' fills "
        << o.lower << " to " << o.upper << " m (a whole number of 'Nami/Scene/Particle Spacing' " << dx
        << " m from its lower corner) in a domain of " << domain.lower[a] << " to " << domain.upper[a] << " m; ";
-    if (!inside) os << "it must lie inside the domain, or its particles would overlap once wrapped";
+    if (!inside)
+      os << "it must lie inside the domain, or its particles would overlap once wrapped";
     else
       os << "it leaves a gap of " << gap << " m across the face, less than one spacing: span the axis with a whole "
          << "number of spacings (the lattice then closes across the face), or leave at least one spacing";

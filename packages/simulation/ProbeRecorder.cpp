@@ -16,8 +16,8 @@ const std::string gaugesPath = "Nami/Probes/Water Level Gauges";
 void requireLength(std::size_t given, std::size_t expected, const std::string& path, const std::string& what)
 {
   if (given != expected)
-    throw InputError("parameter '" + path + "' has " + std::to_string(given) + " numbers; accepted: " +
-                     std::to_string(expected) + " (" + what + ")");
+    throw InputError("parameter '" + path + "' has " + std::to_string(given) +
+                     " numbers; accepted: " + std::to_string(expected) + " (" + what + ")");
 }
 
 // Column names: SI first, then the non-dimensional value.
@@ -39,7 +39,6 @@ ProbeRecorder<Dim>::ProbeRecorder(const Teuchos::ParameterList& probesList, doub
       height_(referenceHeight),
       interval_(probesList.get<double>("Sample Interval"))
 {
-
   const auto& s = probesList.sublist("Pressure Sensors");
   const auto names = s.get<Teuchos::Array<std::string>>("Names");
   if (!names.empty()) {
@@ -94,8 +93,9 @@ void ProbeRecorder<Dim>::open(const std::string& directory, const Teuchos::RCP<c
 {
   auto start = [&](const std::string& file, const std::vector<std::string>& cols) {
     const std::string path = directory + "/" + file;
-    return std::make_unique<ProbeSeries>(restartTime >= 0.0 ? ProbeSeries::resume(path, cols, interval_, restartTime, comm)
-                                                            : ProbeSeries(path, cols, interval_, comm));
+    return std::make_unique<ProbeSeries>(restartTime >= 0.0
+                                             ? ProbeSeries::resume(path, cols, interval_, restartTime, comm)
+                                             : ProbeSeries(path, cols, interval_, comm));
   };
   if (pressure_) pressureSeries_ = start("pressure_sensors.csv", columns(pressure_->names(), "Pa", "p/(rho*g*H)"));
   if (levels_) levelSeries_ = start("water_levels.csv", columns(levels_->names(), "m", "h/H"));
@@ -119,7 +119,8 @@ void ProbeRecorder<Dim>::sample(const ParticleSet<Dim>& particles, const Kernel<
     for (double v : si) row.push_back(v / scale);
     series.record(time, row);
   };
-  if (pressure_ && pressureSeries_->due(time)) record(*pressureSeries_, pressure_->measure(particles, kernel), pressureScale_);
+  if (pressure_ && pressureSeries_->due(time))
+    record(*pressureSeries_, pressure_->measure(particles, kernel), pressureScale_);
   if (levels_ && levelSeries_->due(time)) record(*levelSeries_, levels_->measure(particles, kernel), height_);
 }
 

@@ -13,8 +13,7 @@ void declareRunParameters(Teuchos::ParameterList& valid, int dim)
   Teuchos::Array<double> gravity(dim, 0.0);
   gravity[dim - 1] = -9.81;
   addPoint(physics, "Gravity", gravity, dim, "Gravitational acceleration g (m/s^2); the last axis points up");
-  addNumber(physics, "Kinematic Viscosity", 1e-6, 0.0, 1e3,
-            "nu (m^2/s); 0 builds no viscosity operator. Water: 1e-6");
+  addNumber(physics, "Kinematic Viscosity", 1e-6, 0.0, 1e3, "nu (m^2/s); 0 builds no viscosity operator. Water: 1e-6");
   addEnum(physics, "Turbulence Model", "None", {"None", "Smagorinsky"},
           "None: laminar viscosity only; Smagorinsky: the sub-particle-scale eddy viscosity nu_t = (C_s dx)^2 |S| "
           "of ISPH's LES closure (Gotoh et al. 2001), added to nu in the viscous term (doc/theory.md)");

@@ -15,10 +15,18 @@ std::string quoted(const std::string& s)
   std::string out = "\"";
   for (const char c : s) {
     switch (c) {
-      case '"': out += "\\\""; break;
-      case '\\': out += "\\\\"; break;
-      case '\n': out += "\\n"; break;
-      case '\t': out += "\\t"; break;
+      case '"':
+        out += "\\\"";
+        break;
+      case '\\':
+        out += "\\\\";
+        break;
+      case '\n':
+        out += "\\n";
+        break;
+      case '\t':
+        out += "\\t";
+        break;
       default:
         if (static_cast<unsigned char>(c) < 0x20) {
           char buf[8];
@@ -58,9 +66,12 @@ std::string RunSummary::json() const
   for (std::size_t i = 0; i < entries_.size(); ++i) {
     const auto& [key, value] = entries_[i];
     os << "  " << quoted(key) << ": ";
-    if (const auto* d = std::get_if<double>(&value)) os << number(*d);
-    else if (const auto* l = std::get_if<long>(&value)) os << *l;
-    else os << quoted(std::get<std::string>(value));
+    if (const auto* d = std::get_if<double>(&value))
+      os << number(*d);
+    else if (const auto* l = std::get_if<long>(&value))
+      os << *l;
+    else
+      os << quoted(std::get<std::string>(value));
     os << (i + 1 < entries_.size() ? ",\n" : "\n");
   }
   os << "}\n";

@@ -36,7 +36,10 @@ namespace nami {
 namespace {
 using Clock = std::chrono::steady_clock;
 
-double secondsSince(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+double secondsSince(Clock::time_point t0)
+{
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
 
 template <int Dim>
 void requireOrderedCorners(const DomainSettings<Dim>& s)
@@ -44,8 +47,7 @@ void requireOrderedCorners(const DomainSettings<Dim>& s)
   for (int a = 0; a < Dim; ++a)
     if (!(s.upper[a] > s.lower[a]))
       throw InputError("Nami/Domain: 'Upper Corner' must exceed 'Lower Corner' on every axis; axis " +
-                       std::to_string(a) + " has " + std::to_string(s.lower[a]) + " and " +
-                       std::to_string(s.upper[a]));
+                       std::to_string(a) + " has " + std::to_string(s.lower[a]) + " and " + std::to_string(s.upper[a]));
 }
 
 template <int Dim>
@@ -89,9 +91,10 @@ Simulation<Dim>::Simulation(const Teuchos::RCP<const Teuchos::Comm<int>>& comm, 
   const bool closedBox = sceneFillsPeriodicBox(settings, sceneList);
   const auto& schemeList = input_.sublist("Scheme");
   if (closedBox && schemeName(schemeList) != "None" && schemeList.get<bool>("Clamp Negative Pressure"))
-    throw InputError("parameter 'Nami/Scheme/Clamp Negative Pressure' = true: the Block fills a periodic box, whose "
-                     "pressure has zero mean (doc/theory.md), so clamping would cut off its negative half; accepted: "
-                     "false");
+    throw InputError(
+        "parameter 'Nami/Scheme/Clamp Negative Pressure' = true: the Block fills a periodic box, whose "
+        "pressure has zero mean (doc/theory.md), so clamping would cut off its negative half; accepted: "
+        "false");
   CheckpointState state;
   if (restartFile.empty()) {
     requireExtraParticlesInside<Dim>(input_.sublist("Scene"), settings.lower, settings.upper);
@@ -133,13 +136,13 @@ Simulation<Dim>::Simulation(const Teuchos::RCP<const Teuchos::Comm<int>>& comm, 
       ps.smagorinskyConstant = physics.get<double>("Smagorinsky Constant");
     if (physics.get<std::string>("Particle Shifting") == "Fickian") {
       ps.shifting.coefficient = physics.get<double>("Shifting Coefficient");
-      ps.shifting.speed = physics.get<std::string>("Shifting Speed") == "Particle" ? ShiftingSpeed::Particle
-                                                                                   : ShiftingSpeed::Fastest;
+      ps.shifting.speed =
+          physics.get<std::string>("Shifting Speed") == "Particle" ? ShiftingSpeed::Particle : ShiftingSpeed::Fastest;
     }
     ps.particleSpacing = particleSpacing(input_.sublist("Scene"));
     ps.gradientScale = 1.0 / latticeGradientMoment(kernel_, particleSpacing(input_.sublist("Scene")));
-    projection_ = std::make_unique<ProjectionStep<Dim>>(*particles_, *domain_, kernel_, ps,
-                                                        makePressureSolver<Dim>(schemeList));
+    projection_ =
+        std::make_unique<ProjectionStep<Dim>>(*particles_, *domain_, kernel_, ps, makePressureSolver<Dim>(schemeList));
     if (restarted_) {
       projection_->resume();  // the checkpoint holds the pressure (boundary rows included) and nu_t
     } else {
@@ -242,8 +245,10 @@ double Simulation<Dim>::maxFluidSpeed() const
 template <int Dim>
 void Simulation<Dim>::run(std::ostream& log)
 {
-  if (projection_) timeLoop(log);
-  else reportParticleBlock(log);
+  if (projection_)
+    timeLoop(log);
+  else
+    reportParticleBlock(log);
 }
 
 template <int Dim>
@@ -297,9 +302,9 @@ void Simulation<Dim>::timeLoop(std::ostream& log)
   }
   if (root)
     log << "Nami " << projection_->solver().name() << ", " << Dim << "D, " << comm.getSize() << " rank(s), "
-        << particles_->numGlobal() << " particles, dx " << particleSpacing(input_.sublist("Scene")) << " m, from t = "
-        << time_ << " s to " << endTime << " s (U_ref " << control.referenceVelocity << " m/s, H " << referenceHeight_
-        << " m)\n";
+        << particles_->numGlobal() << " particles, dx " << particleSpacing(input_.sublist("Scene"))
+        << " m, from t = " << time_ << " s to " << endTime << " s (U_ref " << control.referenceVelocity << " m/s, H "
+        << referenceHeight_ << " m)\n";
   if (root)
     for (const auto& note : guardNotes_) log << "stability guard: " << note << "\n";
 
@@ -314,8 +319,10 @@ void Simulation<Dim>::timeLoop(std::ostream& log)
     double dt = control.timeStep(kernel_.smoothingLength(), maxFluidSpeed(), nu + eddy, g);
     // Spread the remainder over whole steps instead of ending on a sliver.
     const double remaining = endTime - time_;
-    if (dt >= remaining) dt = remaining;
-    else if (dt > 0.5 * remaining) dt = 0.5 * remaining;
+    if (dt >= remaining)
+      dt = remaining;
+    else if (dt > 0.5 * remaining)
+      dt = 0.5 * remaining;
     const StepReport report = projection_->advance(dt);
     time_ += dt;
     ++step_;
@@ -355,7 +362,8 @@ void Simulation<Dim>::timeLoop(std::ostream& log)
       const double rate = totals_.particleSteps / wall;
       const double eta = wall * (endTime - time_) / std::max(time_ - startTime, 1e-300);
       log << "step " << step_ << "  t " << std::setprecision(5) << time_ << " / " << endTime << " s  dt "
-          << std::setprecision(3) << dt << "  " << rate << " particle-steps/s  ETA " << std::setprecision(3) << eta << " s";
+          << std::setprecision(3) << dt << "  " << rate << " particle-steps/s  ETA " << std::setprecision(3) << eta
+          << " s";
       if (report.pressure.residual > 0.0) log << "  solver " << report.pressure.iterations << " its";
       log << std::endl;
     }
@@ -389,9 +397,9 @@ void Simulation<Dim>::reportParticleBlock(std::ostream& log)
   log << "Nami particle block: " << Dim << "D, " << comm.getSize() << " rank(s), " << n << " particles, dx "
       << particleSpacing(input_.sublist("Scene")) << " m, " << kernelTypeName(kernel_.type()) << " h "
       << kernel_.smoothingLength() << " m\n";
-  log << "  decomposition: " << input_.sublist("Partition").get<std::string>("Method") << ", imbalance "
-      << imbalance << " (max/mean owned), at most " << maxGhosts << " ghosts on a rank, "
-      << domain_->counters().removed << " particles removed (left the domain)\n";
+  log << "  decomposition: " << input_.sublist("Partition").get<std::string>("Method") << ", imbalance " << imbalance
+      << " (max/mean owned), at most " << maxGhosts << " ghosts on a rank, " << domain_->counters().removed
+      << " particles removed (left the domain)\n";
   log << "  neighbours within the support: min " << neighbors.min << ", mean " << neighbors.mean << ", max "
       << neighbors.max << "\n";
   log << "  summation density / rho0: min " << density.min << ", mean " << density.mean << ", max " << density.max
@@ -506,8 +514,7 @@ void Simulation<Dim>::reportSummary(const RunSummary& summary, std::ostream* log
       out << "  output in " << outputDirectory_ << "/";
       for (const auto& f : probes_->files()) out << " " << f;
       out << " " << diagnostics_->fileName() << " summary.json";
-      if (snapshots_)
-        out << " " << std::filesystem::path(snapshots_->indexPath()).filename().string() << " (ParaView)";
+      if (snapshots_) out << " " << std::filesystem::path(snapshots_->indexPath()).filename().string() << " (ParaView)";
       out << "\n";
     }
   }

@@ -11,8 +11,8 @@ double eisphDensityRelaxationLimit(double smoothingLength, double depth)
   return q * q / 4.0;
 }
 
-GuardOutcome applyStabilityGuard(const Teuchos::ParameterList& input, const std::string& scheme,
-                                 double smoothingLength, double depth, double referenceVelocity)
+GuardOutcome applyStabilityGuard(const Teuchos::ParameterList& input, const std::string& scheme, double smoothingLength,
+                                 double depth, double referenceVelocity)
 {
   const auto& schemeList = input.sublist("Scheme");
   const auto& timeList = input.sublist("Time");
@@ -27,8 +27,8 @@ GuardOutcome applyStabilityGuard(const Teuchos::ParameterList& input, const std:
     if (out.densityRelaxation > alphaMax) {
       std::ostringstream os;
       os << "'Nami/Scheme/Density Relaxation' = " << out.densityRelaxation
-         << " exceeds EISPH's long-wave limit (pi h / 2 H)^2 / 4 = " << alphaMax << " for the fluid depth H = "
-         << depth << " m (h = " << smoothingLength << " m)";
+         << " exceeds EISPH's long-wave limit (pi h / 2 H)^2 / 4 = " << alphaMax << " for the fluid depth H = " << depth
+         << " m (h = " << smoothingLength << " m)";
       if (limit) {
         out.densityRelaxation = StabilityLimits::alphaSafety * alphaMax;
         os << "; lowered to " << out.densityRelaxation << " (Stability/Guard = Limit; 'Warn' keeps it)";

@@ -25,13 +25,13 @@ double eisphDensityRelaxationLimit(double smoothingLength, double depth);
 /// Largest values the stability maps found stable (with a margin); see the
 /// stability cases of verification/cases/.
 struct StabilityLimits {
-  static constexpr double alphaSafety = 0.5;       ///< Limit lowers alpha to this fraction of the limit
+  static constexpr double alphaSafety = 0.5;  ///< Limit lowers alpha to this fraction of the limit
   /// Advective CFL (stability_cfl, dam break through the impact): EISPH
   /// stable at 0.2 and blew up at 0.3; ISPH stable at 0.5, blew up at 0.75.
   static constexpr double eisphCflNumber = 0.2;
   static constexpr double isphCflNumber = 0.5;
   static double cflNumber(const std::string& scheme) { return scheme == "ISPH" ? isphCflNumber : eisphCflNumber; }
-  static constexpr double viscousNumber = 0.25;    ///< explicit viscous limit (stability_viscosity)
+  static constexpr double viscousNumber = 0.25;         ///< explicit viscous limit (stability_viscosity)
   static constexpr double isphDensityRelaxation = 0.1;  ///< ISPH's largest stable alpha (stability_alpha)
 };
 
@@ -42,7 +42,7 @@ struct GuardOutcome {
 
 /// From the validated input (Scheme, Time and Stability sublists), for the
 /// run's scheme, smoothing length, fluid depth and reference velocity.
-GuardOutcome applyStabilityGuard(const Teuchos::ParameterList& input, const std::string& scheme,
-                                 double smoothingLength, double depth, double referenceVelocity);
+GuardOutcome applyStabilityGuard(const Teuchos::ParameterList& input, const std::string& scheme, double smoothingLength,
+                                 double depth, double referenceVelocity);
 
 }  // namespace nami

@@ -1,8 +1,8 @@
 // Kernel properties against exact facts: integral 1 (quadrature), partition
 // of unity and zero gradient sum on a lattice, symmetry, compact support,
 // gradient equal to the finite-difference derivative of the value.
-#include <cmath>
 #include <Teuchos_UnitTestHarness.hpp>
+#include <cmath>
 
 #include "core/Kernel.hpp"
 
@@ -102,12 +102,30 @@ void checkShape(Teuchos::FancyOStream& out, bool& success)
 }
 }  // namespace
 
-TEUCHOS_UNIT_TEST(Kernel, IntegralIsOne2D) { checkIntegral<2>(out, success); }
-TEUCHOS_UNIT_TEST(Kernel, IntegralIsOne3D) { checkIntegral<3>(out, success); }
-TEUCHOS_UNIT_TEST(Kernel, LatticeUnityAndGradient2D) { checkLattice<2>(out, success); }
-TEUCHOS_UNIT_TEST(Kernel, LatticeUnityAndGradient3D) { checkLattice<3>(out, success); }
-TEUCHOS_UNIT_TEST(Kernel, ShapeSupportDerivative2D) { checkShape<2>(out, success); }
-TEUCHOS_UNIT_TEST(Kernel, ShapeSupportDerivative3D) { checkShape<3>(out, success); }
+TEUCHOS_UNIT_TEST(Kernel, IntegralIsOne2D)
+{
+  checkIntegral<2>(out, success);
+}
+TEUCHOS_UNIT_TEST(Kernel, IntegralIsOne3D)
+{
+  checkIntegral<3>(out, success);
+}
+TEUCHOS_UNIT_TEST(Kernel, LatticeUnityAndGradient2D)
+{
+  checkLattice<2>(out, success);
+}
+TEUCHOS_UNIT_TEST(Kernel, LatticeUnityAndGradient3D)
+{
+  checkLattice<3>(out, success);
+}
+TEUCHOS_UNIT_TEST(Kernel, ShapeSupportDerivative2D)
+{
+  checkShape<2>(out, success);
+}
+TEUCHOS_UNIT_TEST(Kernel, ShapeSupportDerivative3D)
+{
+  checkShape<3>(out, success);
+}
 
 TEUCHOS_UNIT_TEST(Kernel, NamesRoundTripAndRejectUnknown)
 {

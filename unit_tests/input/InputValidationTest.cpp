@@ -2,14 +2,14 @@
 // and named by full path, value and what is accepted; all errors come at
 // once; defaults are filled in; overrides are typed by the valid list; the
 // documented defaults read back as exactly the defaults.
+#include <unistd.h>
+#include <Teuchos_UnitTestHarness.hpp>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <initializer_list>
 #include <limits>
 #include <sstream>
-#include <unistd.h>
-#include <Teuchos_UnitTestHarness.hpp>
 
 #include "input/DefaultsWriter.hpp"
 #include "input/InputValidation.hpp"
@@ -21,7 +21,10 @@ using Teuchos::ParameterList;
 
 const double inf = std::numeric_limits<double>::infinity();
 
-Array<double> values(std::initializer_list<double> entries) { return Array<double>(entries.begin(), entries.end()); }
+Array<double> values(std::initializer_list<double> entries)
+{
+  return Array<double>(entries.begin(), entries.end());
+}
 
 ParameterList validList()
 {
@@ -109,8 +112,10 @@ TEUCHOS_UNIT_TEST(InputValidation, UnknownNameListsAcceptedNames)
   const std::string message = validationErrorOf(input);
   expectContains(message, "unknown parameter 'Nami/Scene/Partcle Spacing'", out, success);
   expectContains(message, "did you mean 'Particle Spacing'?", out, success);
-  expectContains(message, "accepted in 'Nami/Scene': 'Particle Spacing', 'Kernel', 'Lower Corner', 'Wall Layers', "
-                          "'Fluid'", out, success);
+  expectContains(message,
+                 "accepted in 'Nami/Scene': 'Particle Spacing', 'Kernel', 'Lower Corner', 'Wall Layers', "
+                 "'Fluid'",
+                 out, success);
 
   ParameterList sublist("Nami");
   sublist.sublist("Scenery");
@@ -180,8 +185,8 @@ TEUCHOS_UNIT_TEST(InputValidation, WrongPointLengthNamesLength)
   ParameterList input("Nami");
   input.sublist("Scene").set("Lower Corner", values({0.0, 0.5}));
   expectContains(validationErrorOf(input),
-                 "wrong length for 'Nami/Scene/Lower Corner': given 2 values {0,0.5}; accepted: exactly 3 numbers",
-                 out, success);
+                 "wrong length for 'Nami/Scene/Lower Corner': given 2 values {0,0.5}; accepted: exactly 3 numbers", out,
+                 success);
 }
 
 TEUCHOS_UNIT_TEST(InputValidation, PointListTakesWholePointsOnly)
@@ -324,18 +329,23 @@ TEUCHOS_UNIT_TEST(InputValidation, UnreadableFilesNameTheFile)
   expectContains(inputErrorOf([&] { nami::readInputFile(missing); }), "input file '" + missing + "': cannot open it",
                  out, success);
 
-  const TempFile malformed("malformed.xml", "<ParameterList name=\"Nami\">\n  <Parameter name=\"x\" type=\"int\" "
-                                            "value=\"1\">\n</ParameterList>\n");
+  const TempFile malformed("malformed.xml",
+                           "<ParameterList name=\"Nami\">\n  <Parameter name=\"x\" type=\"int\" "
+                           "value=\"1\">\n</ParameterList>\n");
   const std::string malformedMessage = inputErrorOf([&] { nami::readInputFile(malformed.path); });
   expectContains(malformedMessage, "input file '" + malformed.path + "': XML parse error", out, success);
 
-  const TempFile typo("typo.xml", "<ParameterList name=\"Nami\"><ParameterList name=\"Scene\">"
-                                  "<Parameter name=\"Particle Spacing\" type=\"double\" value=\"0.O1\"/>"
-                                  "<Parameter name=\"Kernel\" type=\"string\" value=\"Cubic Spline\"/>"
-                                  "<Parameter name=\"Kernel\" type=\"string\" value=\"Wendland C2\"/>"
-                                  "</ParameterList></ParameterList>\n");
+  const TempFile typo("typo.xml",
+                      "<ParameterList name=\"Nami\"><ParameterList name=\"Scene\">"
+                      "<Parameter name=\"Particle Spacing\" type=\"double\" value=\"0.O1\"/>"
+                      "<Parameter name=\"Kernel\" type=\"string\" value=\"Cubic Spline\"/>"
+                      "<Parameter name=\"Kernel\" type=\"string\" value=\"Wendland C2\"/>"
+                      "</ParameterList></ParameterList>\n");
   const std::string typoMessage = inputErrorOf([&] { nami::readInputFile(typo.path); });
-  expectContains(typoMessage, "input file '" + typo.path + "': value '0.O1' of 'Nami/Scene/Particle Spacing' is not a "
-                              "valid double", out, success);
+  expectContains(typoMessage,
+                 "input file '" + typo.path +
+                     "': value '0.O1' of 'Nami/Scene/Particle Spacing' is not a "
+                     "valid double",
+                 out, success);
   expectContains(typoMessage, "'Nami/Scene/Kernel' is given more than once", out, success);
 }

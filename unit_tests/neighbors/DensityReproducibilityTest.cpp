@@ -8,10 +8,10 @@
 #include <cstring>
 #include <string>
 
+#include <mpi.h>
 #include <Teuchos_CommHelpers.hpp>
 #include <Teuchos_DefaultComm.hpp>
 #include <Teuchos_UnitTestHarness.hpp>
-#include <mpi.h>
 
 #include "NeighborsTestSupport.hpp"
 #include "core/Kernel.hpp"

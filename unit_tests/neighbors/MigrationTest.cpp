@@ -10,7 +10,10 @@
 namespace {
 using namespace nami;
 
-bool leavesDomain(GlobalId id) { return id % 97 == 5; }
+bool leavesDomain(GlobalId id)
+{
+  return id % 97 == 5;
+}
 
 template <int Dim>
 void checkMigration(PartitionMethod method, Teuchos::FancyOStream& out, bool& success)
@@ -85,10 +88,22 @@ void checkMigration(PartitionMethod method, Teuchos::FancyOStream& out, bool& su
 }
 }  // namespace
 
-TEUCHOS_UNIT_TEST(Migration, RandomDisplacementsMetis2D) { checkMigration<2>(PartitionMethod::Metis, out, success); }
-TEUCHOS_UNIT_TEST(Migration, RandomDisplacementsRcb2D) { checkMigration<2>(PartitionMethod::Rcb, out, success); }
-TEUCHOS_UNIT_TEST(Migration, RandomDisplacementsMetis3D) { checkMigration<3>(PartitionMethod::Metis, out, success); }
-TEUCHOS_UNIT_TEST(Migration, RandomDisplacementsRcb3D) { checkMigration<3>(PartitionMethod::Rcb, out, success); }
+TEUCHOS_UNIT_TEST(Migration, RandomDisplacementsMetis2D)
+{
+  checkMigration<2>(PartitionMethod::Metis, out, success);
+}
+TEUCHOS_UNIT_TEST(Migration, RandomDisplacementsRcb2D)
+{
+  checkMigration<2>(PartitionMethod::Rcb, out, success);
+}
+TEUCHOS_UNIT_TEST(Migration, RandomDisplacementsMetis3D)
+{
+  checkMigration<3>(PartitionMethod::Metis, out, success);
+}
+TEUCHOS_UNIT_TEST(Migration, RandomDisplacementsRcb3D)
+{
+  checkMigration<3>(PartitionMethod::Rcb, out, success);
+}
 
 namespace {
 // Crowding every particle into one corner unbalances the ranks; the rebuild
@@ -119,5 +134,11 @@ void checkRepartitionOnImbalance(Teuchos::FancyOStream& out, bool& success)
 }
 }  // namespace
 
-TEUCHOS_UNIT_TEST(Migration, RepartitionsPastThreshold2D) { checkRepartitionOnImbalance<2>(out, success); }
-TEUCHOS_UNIT_TEST(Migration, RepartitionsPastThreshold3D) { checkRepartitionOnImbalance<3>(out, success); }
+TEUCHOS_UNIT_TEST(Migration, RepartitionsPastThreshold2D)
+{
+  checkRepartitionOnImbalance<2>(out, success);
+}
+TEUCHOS_UNIT_TEST(Migration, RepartitionsPastThreshold3D)
+{
+  checkRepartitionOnImbalance<3>(out, success);
+}

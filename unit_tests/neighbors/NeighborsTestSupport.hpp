@@ -31,8 +31,7 @@ std::unique_ptr<ParticleSet<Dim>> makeBlock(const Teuchos::RCP<const Teuchos::Co
   auto particles = buildParticles<Dim>(comm, {LatticeBox<Dim>(lo, hi, dx, ParticleKind::Fluid)}, 1000.0);
   FieldView x = particles->field(fields::position);
   for (int i = 0; i < particles->numOwned(); ++i)
-    for (int a = 0; a < Dim; ++a)
-      x(i, a) += jitter * dx * (2.0 * hashToUnit(particles->id(i) * 8 + a) - 1.0);
+    for (int a = 0; a < Dim; ++a) x(i, a) += jitter * dx * (2.0 * hashToUnit(particles->id(i) * 8 + a) - 1.0);
   return particles;
 }
 
@@ -95,6 +94,5 @@ inline void gatherAll(const ParticleSet<Dim>& particles, std::vector<GlobalId>& 
   xs.resize(offsets[size]);
   MPI_Allgatherv(mine.data(), n * Dim, MPI_DOUBLE, xs.data(), counts.data(), offsets.data(), MPI_DOUBLE, comm);
 }
-
 
 }  // namespace nami::testing

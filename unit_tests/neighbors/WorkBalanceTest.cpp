@@ -25,8 +25,9 @@ void checkWorkBalance(PartitionMethod method, double boundaryWeight, Teuchos::Fa
   mid[0] = 0.5;
   Point<Dim> wallLo = lo;
   wallLo[0] = 0.5;
-  auto particles = buildParticles<Dim>(comm, {LatticeBox<Dim>(lo, mid, dx, ParticleKind::Fluid),
-                                              LatticeBox<Dim>(wallLo, hi, dx, ParticleKind::Wall)}, 1000.0);
+  auto particles = buildParticles<Dim>(
+      comm, {LatticeBox<Dim>(lo, mid, dx, ParticleKind::Fluid), LatticeBox<Dim>(wallLo, hi, dx, ParticleKind::Wall)},
+      1000.0);
   auto settings = testing::unitDomain<Dim>(2.6 * dx, 0.2 * dx, method);
   settings.boundaryWeight = boundaryWeight;
   ParticleDomain<Dim> domain(*particles, settings);
@@ -47,9 +48,21 @@ void checkWorkBalance(PartitionMethod method, double boundaryWeight, Teuchos::Fa
   TEST_COMPARE(measured, <=, settings.imbalanceThreshold);
 }
 
-TEUCHOS_UNIT_TEST(WorkBalance, QuarterWeightWallsMetis2D) { checkWorkBalance<2>(PartitionMethod::Metis, 0.25, out, success); }
-TEUCHOS_UNIT_TEST(WorkBalance, QuarterWeightWallsRcb2D) { checkWorkBalance<2>(PartitionMethod::Rcb, 0.25, out, success); }
-TEUCHOS_UNIT_TEST(WorkBalance, QuarterWeightWallsMetis3D) { checkWorkBalance<3>(PartitionMethod::Metis, 0.25, out, success); }
-TEUCHOS_UNIT_TEST(WorkBalance, CountsWithUnitWeight2D) { checkWorkBalance<2>(PartitionMethod::Metis, 1.0, out, success); }
+TEUCHOS_UNIT_TEST(WorkBalance, QuarterWeightWallsMetis2D)
+{
+  checkWorkBalance<2>(PartitionMethod::Metis, 0.25, out, success);
+}
+TEUCHOS_UNIT_TEST(WorkBalance, QuarterWeightWallsRcb2D)
+{
+  checkWorkBalance<2>(PartitionMethod::Rcb, 0.25, out, success);
+}
+TEUCHOS_UNIT_TEST(WorkBalance, QuarterWeightWallsMetis3D)
+{
+  checkWorkBalance<3>(PartitionMethod::Metis, 0.25, out, success);
+}
+TEUCHOS_UNIT_TEST(WorkBalance, CountsWithUnitWeight2D)
+{
+  checkWorkBalance<2>(PartitionMethod::Metis, 1.0, out, success);
+}
 
 }  // namespace

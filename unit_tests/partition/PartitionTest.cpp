@@ -19,14 +19,19 @@ using nami::PartitionMethod;
 
 enum class Field { Uniform, Block, Empty };
 const Field allFields[] = {Field::Uniform, Field::Block, Field::Empty};
-const char* fieldName(Field f) { return f == Field::Uniform ? "uniform" : f == Field::Block ? "block" : "empty"; }
+const char* fieldName(Field f)
+{
+  return f == Field::Uniform ? "uniform" : f == Field::Block ? "block" : "empty";
+}
 
 // 40 x 30 and 16 x 12 x 10 unit cells.
 template <int Dim>
 CellGrid<Dim> makeGrid()
 {
-  if constexpr (Dim == 2) return CellGrid<2>({0.0, 0.0}, {40.0, 30.0}, 1.0);
-  else return CellGrid<3>({0.0, 0.0, 0.0}, {16.0, 12.0, 10.0}, 1.0);
+  if constexpr (Dim == 2)
+    return CellGrid<2>({0.0, 0.0}, {40.0, 30.0}, 1.0);
+  else
+    return CellGrid<3>({0.0, 0.0, 0.0}, {16.0, 12.0, 10.0}, 1.0);
 }
 
 template <int Dim>
@@ -111,10 +116,22 @@ void checkMethod(PartitionMethod method, Teuchos::FancyOStream& out, bool& succe
 }
 }  // namespace
 
-TEUCHOS_UNIT_TEST(CellPartitioner, Metis2D) { checkMethod<2>(PartitionMethod::Metis, out, success); }
-TEUCHOS_UNIT_TEST(CellPartitioner, Metis3D) { checkMethod<3>(PartitionMethod::Metis, out, success); }
-TEUCHOS_UNIT_TEST(CellPartitioner, Rcb2D) { checkMethod<2>(PartitionMethod::Rcb, out, success); }
-TEUCHOS_UNIT_TEST(CellPartitioner, Rcb3D) { checkMethod<3>(PartitionMethod::Rcb, out, success); }
+TEUCHOS_UNIT_TEST(CellPartitioner, Metis2D)
+{
+  checkMethod<2>(PartitionMethod::Metis, out, success);
+}
+TEUCHOS_UNIT_TEST(CellPartitioner, Metis3D)
+{
+  checkMethod<3>(PartitionMethod::Metis, out, success);
+}
+TEUCHOS_UNIT_TEST(CellPartitioner, Rcb2D)
+{
+  checkMethod<2>(PartitionMethod::Rcb, out, success);
+}
+TEUCHOS_UNIT_TEST(CellPartitioner, Rcb3D)
+{
+  checkMethod<3>(PartitionMethod::Rcb, out, success);
+}
 
 TEUCHOS_UNIT_TEST(CellPartitioner, RejectsBadWeights)
 {

@@ -59,9 +59,9 @@ int main(int argc, char* argv[])
   const double error = std::abs(centreRho - rho0) / rho0;
   const bool ok = total == GlobalId(cells) * cells && dist < 1e-12 && error < 0.02;
   if (comm->getRank() == 0) {
-    std::cout << "NamiConsumer: ranks " << comm->getSize() << ", particles " << total << ", centre particle at distance "
-              << dist << ", density " << centreRho << " (reference " << rho0 << ", relative error " << error << ") -> "
-              << (ok ? "PASS" : "FAIL") << std::endl;
+    std::cout << "NamiConsumer: ranks " << comm->getSize() << ", particles " << total
+              << ", centre particle at distance " << dist << ", density " << centreRho << " (reference " << rho0
+              << ", relative error " << error << ") -> " << (ok ? "PASS" : "FAIL") << std::endl;
   }
   return ok ? 0 : 1;
 }
