@@ -79,12 +79,6 @@ bool ParticleSet<Dim>::hasField(const std::string& name) const
 }
 
 template <int Dim>
-void ParticleSet<Dim>::removeField(const std::string& name)
-{
-  fields_.erase(name);
-}
-
-template <int Dim>
 std::vector<std::string> ParticleSet<Dim>::fieldNames() const
 {
   std::vector<std::string> names;
@@ -131,12 +125,6 @@ typename ParticleSet<Dim>::MultiVector& ParticleSet<Dim>::owned(const std::strin
 }
 
 template <int Dim>
-typename ParticleSet<Dim>::MultiVector& ParticleSet<Dim>::local(const std::string& name)
-{
-  return *find(name).local;
-}
-
-template <int Dim>
 void ParticleSet<Dim>::updateGhosts(const std::vector<std::string>& names)
 {
   if (halo_.is_null()) return;
@@ -144,12 +132,6 @@ void ParticleSet<Dim>::updateGhosts(const std::vector<std::string>& names)
     Field& f = find(name);
     f.local->doImport(*f.owned, *halo_, Tpetra::INSERT);
   }
-}
-
-template <int Dim>
-void ParticleSet<Dim>::updateAllGhosts()
-{
-  updateGhosts(fieldNames());
 }
 
 template <int Dim>

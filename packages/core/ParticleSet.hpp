@@ -34,7 +34,6 @@ inline const std::string velocity = "velocity";  // Dim components
 inline const std::string density = "density";
 inline const std::string pressure = "pressure";
 inline const std::string mass = "mass";
-inline const std::string volume = "volume";
 inline const std::string kind = "kind";  // a ParticleKind, stored as a number
 }  // namespace fields
 
@@ -71,20 +70,17 @@ class ParticleSet {
   /// it exists with that many, an error if it exists with another count.
   void addField(const std::string& name, int components = 1);
   bool hasField(const std::string& name) const;
-  void removeField(const std::string& name);
   std::vector<std::string> fieldNames() const;
   /// Bytes held by all fields and maps on this rank.
   std::size_t bytes() const;
 
   FieldView field(const std::string& name);
   ConstFieldView field(const std::string& name) const;
-  /// Tpetra views: owned rows only, or owned + ghost rows.
+  /// The Tpetra view of a field's owned rows.
   MultiVector& owned(const std::string& name);
-  MultiVector& local(const std::string& name);
 
   /// Copies owned values of the named fields into the ghost rows.
   void updateGhosts(const std::vector<std::string>& names);
-  void updateAllGhosts();
 
   /// Moves to a new owned/ghost distribution, carrying every field along.
   void redistribute(const Redistribution& plan);

@@ -20,12 +20,10 @@ std::unique_ptr<ParticleSet<Dim>> buildParticles(const Teuchos::RCP<const Teucho
   for (GlobalId id = begin; id < end; ++id) ids.push_back(id);
   auto particles = std::make_unique<ParticleSet<Dim>>(comm, ids);
   particles->addField(fields::mass);
-  particles->addField(fields::volume);
 
   FieldView x = particles->field(fields::position);
   FieldView kind = particles->field(fields::kind);
   FieldView mass = particles->field(fields::mass);
-  FieldView volume = particles->field(fields::volume);
   GlobalId first = 0;
   std::size_t b = 0;
   for (GlobalId id = begin; id < end; ++id) {
@@ -34,8 +32,7 @@ std::unique_ptr<ParticleSet<Dim>> buildParticles(const Teuchos::RCP<const Teucho
     const Point<Dim> p = boxes[b].position(id - first);
     for (int a = 0; a < Dim; ++a) x(i, a) = p[a];
     kind(i) = static_cast<double>(boxes[b].kind());
-    volume(i) = std::pow(boxes[b].spacing(), Dim);
-    mass(i) = density * volume(i);
+    mass(i) = density * std::pow(boxes[b].spacing(), Dim);
   }
   return particles;
 }

@@ -13,8 +13,7 @@
 
 namespace nami {
 
-/// Fills position and kind; mass and volume are set to spacing^Dim * density
-/// and spacing^Dim (fields "mass" and "volume").
+/// Fills position, kind and mass (spacing^Dim * density).
 template <int Dim>
 std::unique_ptr<ParticleSet<Dim>> buildParticles(const Teuchos::RCP<const Teuchos::Comm<int>>& comm,
                                                  const std::vector<LatticeBox<Dim>>& boxes, double density);

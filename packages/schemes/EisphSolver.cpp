@@ -2,22 +2,10 @@
 
 #include <algorithm>
 
+#include "schemes/BoundaryPressure.hpp"
 #include "schemes/PressureLevel.hpp"
 
 namespace nami {
-
-template <int Dim>
-void applyBoundaryPressure(ParticleSet<Dim>& particles, ParticleDomain<Dim>& domain, const PressurePoisson<Dim>& rows)
-{
-  const FieldView p = particles.field(fields::pressure);
-  for (int b = 0; b < rows.numRows(); ++b) {
-    if (rows.row(b) != PressureRow::Boundary) continue;
-    double value = rows.source(b);
-    rows.forEachBoundaryWeight(b, [&](int f, double w) { value += w * p(f); });
-    p(b) = value;
-  }
-  domain.updateGhosts({fields::pressure});
-}
 
 template <int Dim>
 PressureSolveStats EisphSolver<Dim>::solve(ParticleSet<Dim>& particles, ParticleDomain<Dim>& domain,
@@ -62,8 +50,6 @@ PressureSolveStats EisphSolver<Dim>::solve(ParticleSet<Dim>& particles, Particle
   return PressureSolveStats{sweeps_, 0.0};
 }
 
-template void applyBoundaryPressure<2>(ParticleSet<2>&, ParticleDomain<2>&, const PressurePoisson<2>&);
-template void applyBoundaryPressure<3>(ParticleSet<3>&, ParticleDomain<3>&, const PressurePoisson<3>&);
 NAMI_INSTANTIATE_FOR_DIMENSIONS(EisphSolver)
 
 }  // namespace nami

@@ -26,9 +26,4 @@ class EisphSolver : public PressureSolver<Dim> {
   std::vector<double> next_;
 };
 
-/// Boundary rows P_b = sum_f w_bf P_f + c_b from the current fluid pressure
-/// (ghosts must be fresh); refreshes the ghosts afterwards.
-template <int Dim>
-void applyBoundaryPressure(ParticleSet<Dim>& particles, ParticleDomain<Dim>& domain, const PressurePoisson<Dim>& rows);
-
 }  // namespace nami

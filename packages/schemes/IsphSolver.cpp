@@ -17,7 +17,7 @@
 
 #include "core/TpetraCompat.hpp"
 #include "input/InputValidation.hpp"
-#include "schemes/EisphSolver.hpp"
+#include "schemes/BoundaryPressure.hpp"
 #include "schemes/PressureLevel.hpp"
 
 namespace nami {

@@ -9,7 +9,7 @@
 #include "operators/PressureGradient.hpp"
 #include "operators/SummationDensity.hpp"
 #include "operators/Viscosity.hpp"
-#include "schemes/EisphSolver.hpp"
+#include "schemes/BoundaryPressure.hpp"
 
 namespace nami {
 
