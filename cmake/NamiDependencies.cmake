@@ -2,7 +2,7 @@
 # targets reference MPI and the Scotch libraries, so MPI comes first.
 find_package(MPI REQUIRED COMPONENTS C CXX)
 
-find_package(Trilinos REQUIRED COMPONENTS Teuchos Tpetra Belos Ifpack2 Zoltan2)
+find_package(Trilinos REQUIRED COMPONENTS Teuchos Tpetra Belos Ifpack2 MueLu Zoltan2)
 message(STATUS "Trilinos ${Trilinos_VERSION} at ${Trilinos_DIR}")
 # Trilinos 13.2 exports plain library names plus include dirs; wrap them in
 # one interface target so that packages link `Nami::trilinos` and nothing else.

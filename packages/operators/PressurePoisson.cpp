@@ -12,7 +12,8 @@ PressurePoisson<Dim>::PressurePoisson(const PressurePoissonSettings<Dim>& settin
     : settings_(settings),
       kernel_(kernel),
       twoOverRho0_(2.0 / settings.referenceDensity),
-      eta2_(settings.etaSquaredFactor * kernel.smoothingLength() * kernel.smoothingLength())
+      eta2_(settings.etaSquaredFactor * kernel.smoothingLength() * kernel.smoothingLength()),
+      surfaceDensity_(settings.surfaceDensityRatio * settings.referenceDensity)
 {
 }
 
@@ -24,7 +25,8 @@ void PressurePoisson<Dim>::prepare(ParticleSet<Dim>& particles, const NeighborLi
   const ConstFieldView x = p.field(fields::position);
   mass_ = p.field(fields::mass);
   kind_ = p.field(fields::kind);
-  const ConstFieldView rho = p.field(fields::density);
+  density_ = p.field(fields::density);
+  const ConstFieldView rho = density_;
   const ConstFieldView u = p.field(fields::velocity);
   const ConstFieldView pressure = p.field(fields::pressure);
   const std::vector<double> volume = particleVolumes(p);
@@ -39,11 +41,10 @@ void PressurePoisson<Dim>::prepare(ParticleSet<Dim>& particles, const NeighborLi
   coefficientSum_.assign(pressureSums ? n : 0, 0.0);
   pressureSum_.assign(pressureSums ? n : 0, 0.0);
   const double rho0 = settings_.referenceDensity;
-  const double surfaceDensity = settings_.surfaceDensityRatio * rho0;
   const double relaxation = settings_.densityRelaxation / (dt * dt);
   for (int i = 0; i < n; ++i) {
     if (kind_(i) == fluidKind) {
-      if (rho(i) < surfaceDensity) continue;  // free surface: P = 0
+      if (rho(i) < surfaceDensity_) continue;  // free surface: P = 0
       // div u*_i = sum_j V_j (u*_j - u*_i) . grad_i W_ij; boundary velocity is 0.
       double divergence = 0.0, sumA = 0.0, sumAP = 0.0;
       loop_->forEachPair(i, [&](int j, const double* rij, double r, double F) {

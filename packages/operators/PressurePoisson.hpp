@@ -62,6 +62,10 @@ class PressurePoisson {
   double coefficientSum(int i) const { return coefficientSum_[i]; }
   /// sum_j A_ij P_j of fluid row i, P as at prepare() (when hasPressureSums()).
   double pressureSum(int i) const { return pressureSum_[i]; }
+  /// Whether local particle j (owned or ghost) is an unknown of the system:
+  /// a fluid particle at or above the surface density. Every other particle
+  /// has a known pressure (P = 0 on the surface, the wall extrapolation).
+  bool isUnknown(int j) const { return kind_(j) == fluidKind && density_(j) >= surfaceDensity_; }
   /// False when no rank has a surface or boundary row: P is then free up to a constant.
   bool hasDirichletRows() const { return hasDirichletRows_; }
   const PressurePoissonSettings<Dim>& settings() const { return settings_; }
@@ -109,8 +113,10 @@ class PressurePoisson {
   bool hasPressureSums_ = false;
   bool hasDirichletRows_ = true;
   std::unique_ptr<NeighborLoop<Dim>> loop_;
+  double surfaceDensity_;
   ConstFieldView mass_;
   ConstFieldView kind_;
+  ConstFieldView density_;
 };
 
 }  // namespace nami

@@ -1,3 +1,3 @@
 nami_add_package(schemes
-  SOURCES BoundaryPressure.cpp EisphSolver.cpp IsphSolver.cpp PressureLevel.cpp ProjectionStep.cpp SchemeParameters.cpp
+  SOURCES BoundaryPressure.cpp EisphSolver.cpp IsphSolver.cpp PressureLevel.cpp PressureMatrix.cpp ProjectionStep.cpp SchemeParameters.cpp
   DEPENDS Nami::operators)

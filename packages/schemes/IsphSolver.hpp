@@ -1,13 +1,13 @@
 #pragma once
 // ISPH: the semi-implicit pressure of the seed, eq. (11), solved for
-// P^{n+1} as one sparse system: a Tpetra::CrsMatrix whose column map is the
-// ghost overlap map, a Belos solver from Belos::SolverFactory and an Ifpack2
-// preconditioner from Ifpack2::Factory. The "Linear Solver" and
-// "Preconditioner" sublists pass Trilinos' own parameter names straight
-// through. The graph (sorted, with the particles' halo Import as its
-// column Import) and the preconditioner's symbolic set-up are rebuilt only
-// when the neighbour lists were; every other step writes the new values in
-// place and refreshes only the preconditioner's numeric set-up.
+// P^{n+1} as one sparse system (schemes/PressureMatrix.hpp: the Dirichlet
+// columns eliminated, symmetric positive definite) with a Belos solver from
+// Belos::SolverFactory, preconditioned by Ifpack2 (Ifpack2::Factory) or by
+// MueLu's algebraic multigrid. The "Linear Solver" and "Preconditioner"
+// sublists pass Trilinos' own parameter names straight through. The graph
+// and the preconditioner's symbolic set-up are rebuilt only when the
+// neighbour lists were; every other step writes the new values in place and
+// refreshes only the preconditioner's numeric set-up.
 #include <memory>
 
 #include <Teuchos_ParameterList.hpp>
@@ -20,14 +20,16 @@ template <int Dim>
 class IsphSolver : public PressureSolver<Dim> {
  public:
   /// linearSolver: "Type" (a Belos solver name) plus Belos parameters;
-  /// preconditioner: "Type" (an Ifpack2 name, or "None") plus Ifpack2 parameters.
+  /// preconditioner: "Type" (an Ifpack2 name, "MueLu" or "None") plus Ifpack2
+  /// parameters, or MueLu's in its sublist "MueLu".
   IsphSolver(const Teuchos::ParameterList& linearSolver, const Teuchos::ParameterList& preconditioner,
              bool clampNegative);
   ~IsphSolver() override;
   std::string name() const override { return "ISPH"; }
   PressureSolveStats solve(ParticleSet<Dim>& particles, ParticleDomain<Dim>& domain, const PressurePoisson<Dim>& rows,
                            bool patternChanged) override;
-  /// Bytes held by the matrix, its graph and the solver's vectors on this rank (estimate).
+  /// Bytes held on this rank: the matrix and its slot table (counted), the
+  /// Krylov vectors and the preconditioner (estimated from their kind).
   std::size_t bytes() const override;
 
  private:

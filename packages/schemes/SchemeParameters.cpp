@@ -21,23 +21,40 @@ void declareSchemeParameters(Teuchos::ParameterList& valid)
   addBool(scheme, "Clamp Negative Pressure", true,
           "Set negative fluid pressures to 0 (avoids tensile instability at the free surface)");
   addInteger(scheme, "Sweeps", 1, 1, 1000, "EISPH: explicit sweeps of eq. (14) per step (research knob)");
+  // The Dirichlet columns are eliminated (schemes/PressureMatrix.hpp): the
+  // matrix is symmetric positive definite, so CG applies. The tolerance is
+  // chosen from the suite's sweep (verification/cases/isph_tolerance).
   auto& solver = addSublist(scheme, "Linear Solver",
-                            "ISPH: 'Type' is a Belos solver name; every other entry goes to Belos unchanged");
-  solver.set("Type", std::string("GMRES"));
+                            "ISPH: 'Type' is a Belos solver name (CG, GMRES, ...); every other entry goes to Belos "
+                            "unchanged");
+  solver.set("Type", std::string("CG"));
   solver.set("Convergence Tolerance", 1e-8);
   solver.set("Maximum Iterations", 1000);
-  solver.set("Num Blocks", 100);
   markFreeForm(solver);
   auto& preconditioner = addSublist(scheme, "Preconditioner",
-                                    "ISPH: 'Type' is an Ifpack2 preconditioner name (or None); every other entry "
-                                    "goes to Ifpack2 unchanged");
-  // Chebyshev on the Jacobi-scaled rows: mat-vecs only, set up with a few
-  // more, and as strong at any rank count. RILUK refactors every step (half
-  // a solve or more), its triangular solves run at a fifth of mat-vec speed
-  // in Trilinos 13.2, and its per-rank blocks need more iterations with each
-  // added rank.
+                                    "ISPH: 'Type' is an Ifpack2 preconditioner name, 'MueLu' (algebraic multigrid, "
+                                    "its parameters in the sublist 'MueLu') or 'None'; for an Ifpack2 type every "
+                                    "other entry goes to Ifpack2 unchanged");
+  // Chebyshev on the Jacobi-scaled rows: mat-vecs only, and as strong at any
+  // rank count. Every row of D^-1 A has 1 on the diagonal and off-diagonal
+  // magnitudes summing to at most 1 (the eliminated columns only remove
+  // some), so by Gershgorin its spectrum lies in [0, 2]: with 2 as the
+  // largest eigenvalue, no estimate is needed, and the Chebyshev polynomial
+  // is positive on the whole spectrum, so the preconditioner is symmetric
+  // positive definite as CG needs. (An estimate from a few power iterations
+  // can fall short of the largest eigenvalue, and CG then breaks down.)
   preconditioner.set("Type", std::string("CHEBYSHEV"));
   preconditioner.set("chebyshev: degree", 6);
+  preconditioner.set("chebyshev: max eigenvalue", 2.0);
+  // Plain (unsmoothed) aggregation keeps every coarse matrix a weakly
+  // diagonally dominant M-matrix, so the same bound 2 holds on every level.
+  auto& muelu = preconditioner.sublist("MueLu");
+  muelu.set("verbosity", std::string("none"));
+  muelu.set("multigrid algorithm", std::string("unsmoothed"));
+  muelu.set("smoother: type", std::string("CHEBYSHEV"));
+  muelu.sublist("smoother: params").set("chebyshev: degree", 2);
+  muelu.sublist("smoother: params").set("chebyshev: max eigenvalue", 2.0);
+
   markFreeForm(preconditioner);
 }
 
