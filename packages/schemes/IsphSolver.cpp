@@ -44,6 +44,10 @@ class Ifpack2Preconditioner : public Preconditioner {
   Ifpack2Preconditioner(std::string type, const Teuchos::ParameterList& parameters)
       : type_(std::move(type)), parameters_(parameters)
   {
+    // The spectrum of the Jacobi-scaled matrix lies in [0, 2] (Gershgorin):
+    // the true bound keeps Chebyshev positive definite, an estimate may not.
+    if (type_ == "CHEBYSHEV" && !parameters_.isParameter("chebyshev: max eigenvalue"))
+      parameters_.set("chebyshev: max eigenvalue", 2.0);
   }
   void patternChanged(const Teuchos::RCP<Matrix>& matrix) override
   {
@@ -75,10 +79,7 @@ class Ifpack2Preconditioner : public Preconditioner {
 /// pattern does not stay inside the first set-up's static graph).
 class MueLuPreconditioner : public Preconditioner {
  public:
-  explicit MueLuPreconditioner(const Teuchos::ParameterList& parameters) : parameters_(parameters)
-  {
-    if (!parameters_.isParameter("verbosity")) parameters_.set("verbosity", std::string("none"));
-  }
+  explicit MueLuPreconditioner(const Teuchos::ParameterList& parameters) : parameters_(parameters) {}
   void patternChanged(const Teuchos::RCP<Matrix>& matrix) override
   {
     matrix_ = matrix;
@@ -128,7 +129,7 @@ std::unique_ptr<Preconditioner> makePreconditioner(const Teuchos::ParameterList&
   Teuchos::ParameterList parameters;
   const std::string type = takeType(list, parameters, "CHEBYSHEV");
   const Teuchos::ParameterList muelu =
-      parameters.isSublist("MueLu") ? parameters.sublist("MueLu") : Teuchos::ParameterList();
+      parameters.isSublist("MueLu") ? parameters.sublist("MueLu") : defaultMueLuParameters();
   if (parameters.isSublist("MueLu")) parameters.remove("MueLu");
   if (type == "None") return nullptr;
   if (type == "MueLu") return std::make_unique<MueLuPreconditioner>(muelu);
@@ -139,6 +140,17 @@ std::unique_ptr<Preconditioner> makePreconditioner(const Teuchos::ParameterList&
   return std::make_unique<Ifpack2Preconditioner>(type, parameters);
 }
 }  // namespace
+
+Teuchos::ParameterList defaultMueLuParameters()
+{
+  Teuchos::ParameterList muelu;
+  muelu.set("verbosity", std::string("none"));
+  muelu.set("multigrid algorithm", std::string("unsmoothed"));
+  muelu.set("smoother: type", std::string("CHEBYSHEV"));
+  muelu.sublist("smoother: params").set("chebyshev: degree", 2);
+  muelu.sublist("smoother: params").set("chebyshev: max eigenvalue", 2.0);
+  return muelu;
+}
 
 template <int Dim>
 struct IsphSolver<Dim>::Trilinos {

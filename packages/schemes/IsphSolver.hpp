@@ -16,6 +16,12 @@
 
 namespace nami {
 
+/// MueLu's parameters when the deck names MueLu without its sublist: plain
+/// (unsmoothed) aggregation, which keeps every coarse matrix a weakly
+/// diagonally dominant M-matrix, with a Chebyshev smoother bounded by the
+/// Gershgorin bound 2 on every level (PressureMatrix.hpp; doc/theory.md section 4).
+Teuchos::ParameterList defaultMueLuParameters();
+
 template <int Dim>
 class IsphSolver : public PressureSolver<Dim> {
  public:

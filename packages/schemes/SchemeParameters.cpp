@@ -33,8 +33,10 @@ void declareSchemeParameters(Teuchos::ParameterList& valid)
   markFreeForm(solver);
   auto& preconditioner = addSublist(scheme, "Preconditioner",
                                     "ISPH: 'Type' is an Ifpack2 preconditioner name, 'MueLu' (algebraic multigrid, "
-                                    "its parameters in the sublist 'MueLu') or 'None'; for an Ifpack2 type every "
-                                    "other entry goes to Ifpack2 unchanged");
+                                    "its parameters in the sublist 'MueLu', these defaults when it is not given) or "
+                                    "'None'; for an Ifpack2 type every other entry goes to Ifpack2 unchanged "
+                                    "(CHEBYSHEV: 'chebyshev: max eigenvalue' is 2 when not given, the Gershgorin "
+                                    "bound of the Jacobi-scaled matrix)");
   // Chebyshev on the Jacobi-scaled rows: mat-vecs only, and as strong at any
   // rank count. Every row of D^-1 A has 1 on the diagonal and off-diagonal
   // magnitudes summing to at most 1 (the eliminated columns only remove
@@ -46,14 +48,7 @@ void declareSchemeParameters(Teuchos::ParameterList& valid)
   preconditioner.set("Type", std::string("CHEBYSHEV"));
   preconditioner.set("chebyshev: degree", 6);
   preconditioner.set("chebyshev: max eigenvalue", 2.0);
-  // Plain (unsmoothed) aggregation keeps every coarse matrix a weakly
-  // diagonally dominant M-matrix, so the same bound 2 holds on every level.
-  auto& muelu = preconditioner.sublist("MueLu");
-  muelu.set("verbosity", std::string("none"));
-  muelu.set("multigrid algorithm", std::string("unsmoothed"));
-  muelu.set("smoother: type", std::string("CHEBYSHEV"));
-  muelu.sublist("smoother: params").set("chebyshev: degree", 2);
-  muelu.sublist("smoother: params").set("chebyshev: max eigenvalue", 2.0);
+  preconditioner.sublist("MueLu").setParameters(defaultMueLuParameters());
 
   markFreeForm(preconditioner);
 }

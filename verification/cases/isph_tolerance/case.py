@@ -7,9 +7,10 @@ to t sqrt(g/H) = 7). Errors against the references of those two cases
 also against the tightest tolerance's sensor-1 trace (RMS of the 17 ms moving
 averages over t* in [2, 7], rho g H), beside the wall time: the default is
 the loosest tolerance whose errors match the tight runs'. The preconditioners
-are compared at the default tolerance: Chebyshev (degree 6), MueLu (smoothed
-aggregation, transfer operators reused between rebuilds) and Jacobi, with
-GMRES(100) + Chebyshev, the solver before the elimination, for reference.
+are compared at the default tolerance: Chebyshev (degree 6), MueLu (its
+defaults: plain aggregation, Chebyshev smoother), with GMRES(100) + Chebyshev
+on the same matrix for reference (the Krylov method ISPH used before the
+Dirichlet columns were eliminated).
 
 No bounds: the case measures, it gates nothing (its choice is the default in
 packages/schemes/SchemeParameters.cpp).
@@ -23,7 +24,7 @@ TITLE = "ISPH solver tolerance and preconditioner"
 DECK = "../../../inputs/hydrostatic_2d.xml"
 LOBOVSKY_DECK = "../../../inputs/dam_break_2d.xml"
 REFERENCE = "as the hydrostatic and Lobovsky cases; on Lobovsky also the tightest tolerance (1e-10)."
-TOLERANCES = ("1e-10", "1e-8", "1e-7", "1e-6", "1e-5", "1e-4")
+TOLERANCES = ("1e-10", "1e-8", "1e-6", "1e-5", "1e-4")
 DEFAULT_TOLERANCE = "1e-8"
 SPACING = 0.0075  # H/dx = 40 on both decks
 
@@ -32,9 +33,9 @@ HYDROSTATIC = load_case(HERE.parent / "hydrostatic")
 LOBOVSKY = load_case(HERE.parent / "dam_break_lobovsky")
 
 PRECONDITIONERS = {
-    "cheb": {"Scheme/Preconditioner/Type": "CHEBYSHEV", "Scheme/Preconditioner/chebyshev: degree": "6"},
+    "cheb": {"Scheme/Preconditioner/Type": "CHEBYSHEV", "Scheme/Preconditioner/chebyshev: degree": "6",
+             "Scheme/Preconditioner/chebyshev: max eigenvalue": "2"},
     "muelu": {"Scheme/Preconditioner/Type": "MueLu"},
-    "jacobi": {"Scheme/Preconditioner/Type": "RELAXATION"},
 }
 
 
@@ -57,7 +58,7 @@ def runs():
         for tol in TOLERANCES:  # the tightest first: the others compare with it
             out.append(Run(scheme="ISPH", spacing=SPACING, deck=deck, tag=f"{name}-cheb-tol{tol}",
                            set={**extra, **solver("cheb", tol)}))
-        for kind in ("muelu", "jacobi", "gmres"):
+        for kind in ("muelu", "gmres"):
             out.append(Run(scheme="ISPH", spacing=SPACING, deck=deck, tag=f"{name}-{kind}-tol{DEFAULT_TOLERANCE}",
                            set={**extra, **solver(kind, DEFAULT_TOLERANCE)}))
     return out
@@ -99,7 +100,7 @@ def figures(rows, fig_dir):
             if not r["tag"].startswith(deck) or metric not in r["metrics"]:
                 continue
             kind, tol = r["tag"].split("-")[1], r["tag"].split("tol")[-1]
-            color = {"cheb": "tab:blue", "muelu": "tab:green", "jacobi": "tab:orange", "gmres": "tab:red"}[kind]
+            color = {"cheb": "tab:blue", "muelu": "tab:green", "gmres": "tab:red"}[kind]
             ax.scatter(r["wall_seconds"], max(r["metrics"][metric], 1e-6), color=color, s=18)
             ax.annotate(f"{kind} {tol}", (r["wall_seconds"], max(r["metrics"][metric], 1e-6)), fontsize=6)
         ax.set_xlabel("wall time (s, 2 ranks)")
