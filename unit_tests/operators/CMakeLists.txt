@@ -1,2 +1,5 @@
 nami_add_unit_test(operators_eddy_viscosity SOURCES EddyViscosityTest.cpp DEPENDS Nami::simulation RANKS 1 2 3)
 nami_add_unit_test(operators_particle_shifting SOURCES ParticleShiftingTest.cpp DEPENDS Nami::simulation RANKS 1 2 3)
+nami_add_unit_test(operators_pressure_poisson SOURCES PressurePoissonTest.cpp DEPENDS Nami::simulation RANKS 1 2 3)
+nami_add_unit_test(operators_pressure_gradient SOURCES PressureGradientTest.cpp DEPENDS Nami::simulation RANKS 1 2 3)
+nami_add_unit_test(operators_viscosity SOURCES ViscosityTest.cpp DEPENDS Nami::simulation RANKS 1 2 3)
