@@ -39,10 +39,12 @@ using CommPtr = Teuchos::RCP<const Teuchos::Comm<int>>;
 
 /// A Block scene (no scheme) of spacing dx filling the unit box, with free
 /// surfaces all round (the domain a little larger) or periodic on every
-/// axis; velocity, pressure and density fields added (zero), and the
-/// summation density formed on owned rows and ghosts.
+/// axis, the lattice perturbed by `amplitude` dx (Scene/Perturbation);
+/// velocity, pressure and density fields added (zero), and the summation
+/// density formed on owned rows and ghosts.
 template <int Dim>
-std::unique_ptr<Simulation<Dim>> makeLatticeBlock(const CommPtr& comm, double dx, double rho0, bool periodic = false)
+std::unique_ptr<Simulation<Dim>> makeLatticeBlock(const CommPtr& comm, double dx, double rho0, bool periodic = false,
+                                                  double amplitude = 0.0)
 {
   Teuchos::ParameterList input("Nami");
   input.set("Dimension", Dim);
@@ -53,6 +55,7 @@ std::unique_ptr<Simulation<Dim>> makeLatticeBlock(const CommPtr& comm, double dx
   scene.set("Reference Density", rho0);
   scene.sublist("Block").set("Lower Corner", Teuchos::Array<double>(Dim, 0.0));
   scene.sublist("Block").set("Upper Corner", Teuchos::Array<double>(Dim, 1.0));
+  scene.sublist("Perturbation").set("Amplitude", amplitude);
   auto& domain = input.sublist("Domain");
   domain.set("Lower Corner", Teuchos::Array<double>(Dim, periodic ? 0.0 : -0.2));
   domain.set("Upper Corner", Teuchos::Array<double>(Dim, periodic ? 1.0 : 1.2));

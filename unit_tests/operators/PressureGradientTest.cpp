@@ -8,14 +8,20 @@
 //   sum_j m_j (P_i/rho_i^2 + P_j/rho_j^2) r_ij F_ij
 //     = (1/rho0) sum_j (dx^Dim/S_W) (2 P_i - g.r_ij) r_ij F_ij = M g / rho0,
 // the odd lattice sums vanishing and M the lattice gradient moment; the
-// corrector's scale 1/M takes M out. A large p0 checks that the P_i term
-// cancels rather than being left out of the pair sum.
+// corrector's scale 1/M takes M out.
+//
+// The P_i term cancels on the lattice whatever its sign, so a second test
+// checks the symmetric form itself: on a perturbed periodic lattice with a
+// pressure that depends on the particle ID, the pair forces
+// m_i m_j (P_i/rho_i^2 + P_j/rho_j^2) grad_i W_ij are antisymmetric in i, j,
+// and the total momentum change sum_i m_i du_i is zero to rounding.
 #include <cmath>
 #include <limits>
 #include <vector>
 
 #include <Teuchos_UnitTestHarness.hpp>
 
+#include "common/IdHash.hpp"
 #include "operators/NeighborLoop.hpp"
 #include "operators/OperatorsTestSupport.hpp"
 #include "operators/PressureGradient.hpp"
@@ -98,6 +104,37 @@ TEUCHOS_UNIT_TEST(PressureGradient, LinearPressureGivesConstantAcceleration2D)
 TEUCHOS_UNIT_TEST(PressureGradient, LinearPressureGivesConstantAcceleration3D)
 {
   checkLinearPressureGivesConstantAcceleration<3>(0.05, out, success);
+}
+
+TEUCHOS_UNIT_TEST(PressureGradient, ConservesMomentum)
+{
+  const double dx = 0.02;
+  auto sim = makeLatticeBlock<2>(Teuchos::DefaultComm<int>::getComm(), dx, rho0, true, 0.2);
+  auto& particles = sim->particles();
+  const auto& comm = *particles.comm();
+  {
+    const FieldView p = particles.field(fields::pressure);
+    for (int i = 0; i < particles.numOwned(); ++i) p(i) = 1e3 * (1.0 + 2.0 * hashToUnit(particles.id(i)));
+  }
+  sim->domain().updateGhosts({fields::pressure});
+  const NeighborLoop<2> loop(sim->domain().neighbors(), std::as_const(particles).field(fields::position),
+                             sim->kernel());
+  applyPressureCorrection(particles, loop, dt, 1.0 / latticeGradientMoment(sim->kernel(), dx));
+  const ConstFieldView u = std::as_const(particles).field(fields::velocity);
+  const ConstFieldView mass = std::as_const(particles).field(fields::mass);
+  double sums[3] = {0.0, 0.0, 0.0}, all[3];  // sum m du_x, sum m du_y, sum m |du|
+  for (int i = 0; i < particles.numOwned(); ++i) {
+    sums[0] += mass(i) * u(i, 0);
+    sums[1] += mass(i) * u(i, 1);
+    sums[2] += mass(i) * std::hypot(u(i, 0), u(i, 1));
+  }
+  Teuchos::reduceAll(comm, Teuchos::REDUCE_SUM, 3, sums, all);
+  const double imbalance = std::hypot(all[0], all[1]) / all[2];
+  out << "perturbed periodic lattice, " << particles.numGlobal() << " particles: |sum m du| / sum m |du| " << imbalance
+      << "\n";
+  // Each pair's two contributions cancel to the rounding of their ~30-term
+  // rows; summed over 2500 rows of random sign, far below 1e-10.
+  TEST_COMPARE(imbalance, <=, 1e-10);
 }
 
 }  // namespace
