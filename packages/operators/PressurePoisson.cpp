@@ -81,6 +81,14 @@ void PressurePoisson<Dim>::prepare(ParticleSet<Dim>& particles, const NeighborLi
 }
 
 template <int Dim>
+std::size_t PressurePoisson<Dim>::bytes() const
+{
+  const std::size_t values =
+      source_.capacity() + boundaryInverseNorm_.capacity() + coefficientSum_.capacity() + pressureSum_.capacity();
+  return rows_.capacity() * sizeof(PressureRow) + values * sizeof(double) + (loop_ ? sizeof(NeighborLoop<Dim>) : 0);
+}
+
+template <int Dim>
 void PressurePoisson<Dim>::removeUnsolvableSource(const ParticleSet<Dim>& particles)
 {
   int dirichlet = 0, dirichletAll = 0;

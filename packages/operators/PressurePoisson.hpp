@@ -65,6 +65,10 @@ class PressurePoisson {
   /// False when no rank has a surface or boundary row: P is then free up to a constant.
   bool hasDirichletRows() const { return hasDirichletRows_; }
   const PressurePoissonSettings<Dim>& settings() const { return settings_; }
+  /// Bytes the rows hold on this rank: the per-row arrays (kind, B_i or
+  /// c_b, the boundary normalisation and, when asked for, the pressure sums)
+  /// and the neighbour loop.
+  std::size_t bytes() const;
 
   /// Calls visit(j, A_ij) for the neighbours of fluid row i.
   template <class Visit>

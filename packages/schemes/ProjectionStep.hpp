@@ -55,6 +55,9 @@ class ProjectionStep {
   void resume();
 
   PressureSolver<Dim>& solver() { return *solver_; }
+  /// Bytes the pressure step holds on this rank beyond the particle fields:
+  /// the PPE rows (PressurePoisson) and the solver's own.
+  std::size_t pressureBytes() const { return poisson_.bytes() + solver_->bytes(); }
   const ProjectionSettings<Dim>& settings() const { return settings_; }
   /// The largest eddy viscosity formed in the last step on this rank, the one
   /// the next step uses (0 without a turbulence model).

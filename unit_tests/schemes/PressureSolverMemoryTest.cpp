@@ -1,0 +1,162 @@
+// What the pressure solvers hold, measured by a counting allocator
+// (HeapCounter.hpp) rather than taken from their own accounts. On a 2D tank
+// that has run three steps of the scheme, at 1, 2 and 3 ranks, a fresh set
+// of PPE rows and a fresh solver prepare and solve twice on that state (the
+// first solve with a new pattern), and the heap of this rank is counted from
+// before the solver is made to after it is gone:
+//  - the counter sees what Kokkos and Tpetra allocate (a View and a
+//    MultiVector of known size);
+//  - next to nothing of the solves stays behind once rows and solver are
+//    gone, so what was live while they existed is theirs (what libraries
+//    keep process-wide after a first need, MPI's request pools and the like,
+//    was up to 2 KB here; the bound is 1 per cent of what was live);
+//  - EISPH: what stays live after the solves is the rows' bytes() plus the
+//    solver's bytes() plus the solver object, to the allocator's slack (24
+//    bytes a block): one scratch value and the PPE arrays per row, no matrix
+//    and no Krylov vectors;
+//  - ISPH: the solver's bytes() is what it needs at its peak, the matrix,
+//    preconditioner and Krylov basis of the solve: no less than what stays
+//    live after the solves, and within 10 per cent of the measured peak of
+//    the solves less the rows' own bytes (the rest of the peak are the
+//    short-lived vectors of the solve, a few against the basis's 101).
+#include <cmath>
+#include <memory>
+#include <sstream>
+#include <string>
+
+#include <Kokkos_Core.hpp>
+#include <Teuchos_CommHelpers.hpp>
+#include <Teuchos_DefaultComm.hpp>
+#include <Teuchos_UnitTestHarness.hpp>
+#include <Tpetra_Map.hpp>
+#include <Tpetra_MultiVector.hpp>
+
+#include "operators/PressurePoisson.hpp"
+#include "schemes/EisphSolver.hpp"
+#include "schemes/HeapCounter.hpp"
+#include "schemes/IsphSolver.hpp"
+#include "schemes/ProjectionStep.hpp"
+#include "simulation/InputSchema.hpp"
+#include "simulation/Simulation.hpp"
+
+namespace {
+using namespace nami;
+using namespace nami::testing;
+
+struct Measured {
+  long long held = 0;      ///< live after the two solves
+  long long peak = 0;      ///< the largest live during them
+  long long blocks = 0;    ///< blocks live after the solves
+  long long leftover = 0;  ///< live once rows and solver are gone
+  long long rowBytes = 0, solverBytes = 0, solverObject = 0;
+  int rows = 0;
+};
+
+/// The default tank at dx = 0.01 (5000 fluid particles) after three steps
+/// of `scheme`; then a fresh PressurePoisson and make() solve twice on it.
+template <class Make>
+Measured measure(const std::string& scheme, Make make)
+{
+  auto comm = Teuchos::DefaultComm<int>::getComm();
+  Teuchos::ParameterList input("Nami");
+  input.sublist("Scheme").set("Name", scheme);
+  input.sublist("Scene").set("Particle Spacing", 0.01);
+  input.sublist("Time").set("Maximum Steps", 3);
+  input.sublist("Output").set("Snapshot Interval", 0.0);
+  input.sublist("Output").set("Directory",
+                              "pressure_solver_memory_" + scheme + "_np" + std::to_string(comm->getSize()));
+  validateRunInput(input);
+  Simulation<2> sim(comm, input);
+  std::ostringstream log;
+  sim.run(log);
+  auto& particles = sim.particles();
+  auto& domain = sim.domain();
+  const double dt = 1e-4;
+  const auto solveTwice = [&](PressureSolver<2>& solver, PressurePoisson<2>& rows) {
+    for (int k = 0; k < 2; ++k) {
+      rows.prepare(particles, domain.neighbors(), dt, solver.usesPressureSums());
+      solver.solve(particles, domain, rows, k == 0);
+    }
+  };
+  {  // Once uncounted, so that what the maps and fields build lazily on first use exists already.
+    auto solver = make(input.sublist("Scheme"));
+    PressurePoisson<2> rows(sim.projection()->settings().poisson, sim.kernel());
+    solveTwice(*solver, rows);
+  }
+  Measured m;
+  HeapCounter counter;
+  {
+    auto solver = make(input.sublist("Scheme"));
+    PressurePoisson<2> rows(sim.projection()->settings().poisson, sim.kernel());
+    solveTwice(*solver, rows);
+    m.held = counter.live();
+    m.peak = counter.peak();
+    m.blocks = counter.blocks();
+    m.rowBytes = static_cast<long long>(rows.bytes());
+    m.solverBytes = static_cast<long long>(solver->bytes());
+    m.solverObject = static_cast<long long>(sizeof(*solver));
+    m.rows = rows.numRows();
+  }
+  m.leftover = counter.live();
+  return m;
+}
+
+void report(Teuchos::FancyOStream& out, const std::string& scheme, const Measured& m)
+{
+  const double n = m.rows;
+  out << scheme << ", " << m.rows << " rows on this rank: held after the solves " << m.held << " bytes in " << m.blocks
+      << " blocks, peak " << m.peak << ", left once gone " << m.leftover << "; rows' bytes() " << m.rowBytes
+      << ", solver's bytes() " << m.solverBytes << " + its object " << m.solverObject << "; per row: rows "
+      << m.rowBytes / n << ", solver held " << (m.held - m.rowBytes - m.solverObject) / n << ", at its peak "
+      << (m.peak - m.rowBytes - m.solverObject) / n << ", its bytes() " << m.solverBytes / n << "\n";
+}
+
+TEUCHOS_UNIT_TEST(PressureSolverMemory, CounterSeesKokkosAndTpetra)
+{
+  auto comm = Teuchos::DefaultComm<int>::getComm();
+  const std::size_t n = 100000;
+  const auto map = Teuchos::rcp(new Tpetra::Map<>(n * comm->getSize(), 0, comm));  // initialises Kokkos
+  HeapCounter counter;
+  {
+    Kokkos::View<double*> view("counted", n);
+    const long long viewBytes = counter.live();
+    const Tpetra::MultiVector<> vectors(map, 3);
+    const long long vectorBytes = counter.live() - viewBytes;
+    out << "Kokkos::View of " << n << " doubles: " << viewBytes << " bytes; Tpetra::MultiVector of 3 x " << n << ": "
+        << vectorBytes << " bytes\n";
+    // The data, and Kokkos' allocation header and record: less than 1 KiB.
+    TEST_COMPARE(viewBytes, >=, static_cast<long long>(n * sizeof(double)));
+    TEST_COMPARE(viewBytes, <=, static_cast<long long>(n * sizeof(double)) + 1024);
+    TEST_COMPARE(vectorBytes, >=, static_cast<long long>(3 * n * sizeof(double)));
+    TEST_COMPARE(vectorBytes, <=, static_cast<long long>(3 * n * sizeof(double)) + 4096);
+  }
+  TEST_EQUALITY_CONST(counter.live(), 0);
+}
+
+TEUCHOS_UNIT_TEST(PressureSolverMemory, EisphHoldsItsRowsAndOneScratchValue)
+{
+  const Measured m = measure("EISPH", [](const Teuchos::ParameterList& scheme) {
+    return std::make_unique<EisphSolver<2>>(scheme.get<int>("Sweeps"), scheme.get<bool>("Clamp Negative Pressure"));
+  });
+  report(out, "EISPH", m);
+  TEST_COMPARE(std::abs(m.leftover), <=, m.held / 100);
+  const long long counted = m.rowBytes + m.solverBytes + m.solverObject;
+  TEST_COMPARE(m.held, >=, counted);
+  TEST_COMPARE(m.held, <=, counted + HeapCounter::slackPerBlock * m.blocks);
+  TEST_COMPARE(m.solverBytes, >=, static_cast<long long>(m.rows * sizeof(double)));
+}
+
+TEUCHOS_UNIT_TEST(PressureSolverMemory, IsphCountsItsPeak)
+{
+  const Measured m = measure("ISPH", [](const Teuchos::ParameterList& scheme) {
+    return std::make_unique<IsphSolver<2>>(scheme.sublist("Linear Solver"), scheme.sublist("Preconditioner"),
+                                           scheme.get<bool>("Clamp Negative Pressure"));
+  });
+  report(out, "ISPH", m);
+  TEST_COMPARE(std::abs(m.leftover), <=, m.held / 100);
+  const long long held = m.held - m.rowBytes - m.solverObject, peak = m.peak - m.rowBytes - m.solverObject;
+  TEST_COMPARE(m.solverBytes, >=, held);
+  TEST_COMPARE(std::abs(m.solverBytes - peak), <=, peak / 10);
+}
+
+}  // namespace
