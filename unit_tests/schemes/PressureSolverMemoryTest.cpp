@@ -2,23 +2,20 @@
 // (HeapCounter.hpp) rather than taken from their own accounts. On a 2D tank
 // that has run three steps of the scheme, at 1, 2 and 3 ranks, a fresh set
 // of PPE rows and a fresh solver prepare and solve twice on that state (the
-// first solve with a new pattern), and the heap of this rank is counted from
-// before the solver is made to after it is gone:
+// first solve with a new pattern). What they hold is what destroying them
+// releases; what else the solves left live (MPI's free lists grow by a few
+// KB when a message comes early, and keep it) is reported, not theirs.
 //  - the counter sees what Kokkos and Tpetra allocate (a View and a
 //    MultiVector of known size);
-//  - next to nothing of the solves stays behind once rows and solver are
-//    gone, so what was live while they existed is theirs (what libraries
-//    keep process-wide after a first need, MPI's request pools and the like,
-//    was up to 2 KB here; the bound is 1 per cent of what was live);
-//  - EISPH: what stays live after the solves is the rows' bytes() plus the
-//    solver's bytes() plus the solver object, to the allocator's slack (24
-//    bytes a block): one scratch value and the PPE arrays per row, no matrix
-//    and no Krylov vectors;
+//  - EISPH: its rows and solver release the rows' bytes() plus the solver's
+//    bytes() plus the two objects, to the allocator's slack (24 bytes a
+//    block): one scratch value and the PPE arrays per row, no matrix and no
+//    Krylov vectors;
 //  - ISPH: the solver's bytes() is what it needs at its peak, the matrix,
-//    preconditioner and Krylov basis of the solve: no less than what stays
-//    live after the solves, and within 10 per cent of the measured peak of
-//    the solves less the rows' own bytes (the rest of the peak are the
-//    short-lived vectors of the solve, a few against the basis's 101).
+//    preconditioner and Krylov basis of the solve: no less than what it
+//    releases, and within 10 per cent of the peak of the solves less the
+//    rows (the rest of the peak are the short-lived vectors of the solve, a
+//    few against the basis's 101).
 #include <cmath>
 #include <memory>
 #include <sstream>
@@ -44,11 +41,11 @@ using namespace nami;
 using namespace nami::testing;
 
 struct Measured {
-  long long held = 0;      ///< live after the two solves
-  long long peak = 0;      ///< the largest live during them
-  long long blocks = 0;    ///< blocks live after the solves
-  long long leftover = 0;  ///< live once rows and solver are gone
-  long long rowBytes = 0, solverBytes = 0, solverObject = 0;
+  long long held = 0;      ///< what destroying rows and solver released
+  long long blocks = 0;    ///< in this many blocks
+  long long peak = 0;      ///< the largest live during the solves
+  long long leftover = 0;  ///< live once they are gone
+  long long rowBytes = 0, solverBytes = 0, objects = 0;
   int rows = 0;
 };
 
@@ -85,18 +82,19 @@ Measured measure(const std::string& scheme, Make make)
   }
   Measured m;
   HeapCounter counter;
-  {
-    auto solver = make(input.sublist("Scheme"));
-    PressurePoisson<2> rows(sim.projection()->settings().poisson, sim.kernel());
-    solveTwice(*solver, rows);
-    m.held = counter.live();
-    m.peak = counter.peak();
-    m.blocks = counter.blocks();
-    m.rowBytes = static_cast<long long>(rows.bytes());
-    m.solverBytes = static_cast<long long>(solver->bytes());
-    m.solverObject = static_cast<long long>(sizeof(*solver));
-    m.rows = rows.numRows();
-  }
+  auto solver = make(input.sublist("Scheme"));
+  auto rows = std::make_unique<PressurePoisson<2>>(sim.projection()->settings().poisson, sim.kernel());
+  solveTwice(*solver, *rows);
+  const long long live = counter.live(), blocks = counter.blocks();
+  m.peak = counter.peak();
+  m.rowBytes = static_cast<long long>(rows->bytes());
+  m.solverBytes = static_cast<long long>(solver->bytes());
+  m.objects = static_cast<long long>(sizeof(*solver) + sizeof(*rows));
+  m.rows = rows->numRows();
+  solver.reset();
+  rows.reset();
+  m.held = live - counter.live();
+  m.blocks = blocks - counter.blocks();
   m.leftover = counter.live();
   return m;
 }
@@ -104,11 +102,11 @@ Measured measure(const std::string& scheme, Make make)
 void report(Teuchos::FancyOStream& out, const std::string& scheme, const Measured& m)
 {
   const double n = m.rows;
-  out << scheme << ", " << m.rows << " rows on this rank: held after the solves " << m.held << " bytes in " << m.blocks
-      << " blocks, peak " << m.peak << ", left once gone " << m.leftover << "; rows' bytes() " << m.rowBytes
-      << ", solver's bytes() " << m.solverBytes << " + its object " << m.solverObject << "; per row: rows "
-      << m.rowBytes / n << ", solver held " << (m.held - m.rowBytes - m.solverObject) / n << ", at its peak "
-      << (m.peak - m.rowBytes - m.solverObject) / n << ", its bytes() " << m.solverBytes / n << "\n";
+  out << scheme << ", " << m.rows << " rows on this rank: released " << m.held << " bytes in " << m.blocks
+      << " blocks, peak " << m.peak << ", left live " << m.leftover << "; rows' bytes() " << m.rowBytes
+      << ", solver's bytes() " << m.solverBytes << ", the objects " << m.objects << "; per row: rows " << m.rowBytes / n
+      << ", solver held " << (m.held - m.rowBytes - m.objects) / n << ", at its peak "
+      << (m.peak - m.rowBytes - m.objects) / n << ", its bytes() " << m.solverBytes / n << "\n";
 }
 
 TEUCHOS_UNIT_TEST(PressureSolverMemory, CounterSeesKokkosAndTpetra)
@@ -116,21 +114,25 @@ TEUCHOS_UNIT_TEST(PressureSolverMemory, CounterSeesKokkosAndTpetra)
   auto comm = Teuchos::DefaultComm<int>::getComm();
   const std::size_t n = 100000;
   const auto map = Teuchos::rcp(new Tpetra::Map<>(n * comm->getSize(), 0, comm));  // initialises Kokkos
-  HeapCounter counter;
+  long long viewBytes = 0, vectorBytes = 0, left = 0;
   {
-    Kokkos::View<double*> view("counted", n);
-    const long long viewBytes = counter.live();
-    const Tpetra::MultiVector<> vectors(map, 3);
-    const long long vectorBytes = counter.live() - viewBytes;
-    out << "Kokkos::View of " << n << " doubles: " << viewBytes << " bytes; Tpetra::MultiVector of 3 x " << n << ": "
-        << vectorBytes << " bytes\n";
-    // The data, and Kokkos' allocation header and record: less than 1 KiB.
-    TEST_COMPARE(viewBytes, >=, static_cast<long long>(n * sizeof(double)));
-    TEST_COMPARE(viewBytes, <=, static_cast<long long>(n * sizeof(double)) + 1024);
-    TEST_COMPARE(vectorBytes, >=, static_cast<long long>(3 * n * sizeof(double)));
-    TEST_COMPARE(vectorBytes, <=, static_cast<long long>(3 * n * sizeof(double)) + 4096);
+    HeapCounter counter;
+    {
+      Kokkos::View<double*> view("counted", n);
+      viewBytes = counter.live();
+      const Tpetra::MultiVector<> vectors(map, 3);
+      vectorBytes = counter.live() - viewBytes;
+    }
+    left = counter.live();
   }
-  TEST_EQUALITY_CONST(counter.live(), 0);
+  out << "Kokkos::View of " << n << " doubles: " << viewBytes << " bytes; Tpetra::MultiVector of 3 x " << n << ": "
+      << vectorBytes << " bytes; left once gone " << left << "\n";
+  // The data, and Kokkos' allocation header and record: less than 1 KiB.
+  TEST_COMPARE(viewBytes, >=, static_cast<long long>(n * sizeof(double)));
+  TEST_COMPARE(viewBytes, <=, static_cast<long long>(n * sizeof(double)) + 1024);
+  TEST_COMPARE(vectorBytes, >=, static_cast<long long>(3 * n * sizeof(double)));
+  TEST_COMPARE(vectorBytes, <=, static_cast<long long>(3 * n * sizeof(double)) + 4096);
+  TEST_EQUALITY_CONST(left, 0);
 }
 
 TEUCHOS_UNIT_TEST(PressureSolverMemory, EisphHoldsItsRowsAndOneScratchValue)
@@ -139,8 +141,7 @@ TEUCHOS_UNIT_TEST(PressureSolverMemory, EisphHoldsItsRowsAndOneScratchValue)
     return std::make_unique<EisphSolver<2>>(scheme.get<int>("Sweeps"), scheme.get<bool>("Clamp Negative Pressure"));
   });
   report(out, "EISPH", m);
-  TEST_COMPARE(std::abs(m.leftover), <=, m.held / 100);
-  const long long counted = m.rowBytes + m.solverBytes + m.solverObject;
+  const long long counted = m.rowBytes + m.solverBytes + m.objects;
   TEST_COMPARE(m.held, >=, counted);
   TEST_COMPARE(m.held, <=, counted + HeapCounter::slackPerBlock * m.blocks);
   TEST_COMPARE(m.solverBytes, >=, static_cast<long long>(m.rows * sizeof(double)));
@@ -153,8 +154,7 @@ TEUCHOS_UNIT_TEST(PressureSolverMemory, IsphCountsItsPeak)
                                            scheme.get<bool>("Clamp Negative Pressure"));
   });
   report(out, "ISPH", m);
-  TEST_COMPARE(std::abs(m.leftover), <=, m.held / 100);
-  const long long held = m.held - m.rowBytes - m.solverObject, peak = m.peak - m.rowBytes - m.solverObject;
+  const long long held = m.held - m.rowBytes - m.objects, peak = m.peak - m.rowBytes - m.objects;
   TEST_COMPARE(m.solverBytes, >=, held);
   TEST_COMPARE(std::abs(m.solverBytes - peak), <=, peak / 10);
 }
