@@ -206,7 +206,15 @@ std::size_t IsphSolver<Dim>::bytes() const
     krylov = static_cast<std::size_t>(blocks) + 4;
   }
   const std::size_t preconditioner = t.preconditioner ? t.preconditioner->bytes(matrix, rows) : 0;
-  return matrix + krylov * rows * sizeof(double) + preconditioner;
+  // The matrix's apply() keeps a vector on its column map (owned and ghost
+  // rows) for the imported input, from the first product on, and every
+  // vector the product is applied to keeps a send buffer of its halo rows
+  // (about as many as the ghosts): the Krylov vectors and about four of the
+  // preconditioner's.
+  const std::size_t columns = tpetra::localNumElements(*t.system.matrix()->getColMap());
+  const std::size_t ghosts = columns - rows;
+  const std::size_t halo = columns + (krylov + 4) * ghosts;
+  return matrix + krylov * rows * sizeof(double) + halo * sizeof(double) + preconditioner;
 }
 
 template <int Dim>
