@@ -1,5 +1,5 @@
 # nami: the driver that runs one XML input deck.
-add_executable(nami nami.cpp)
+add_executable(nami nami.cpp JobFailure.cpp)
 target_link_libraries(nami PRIVATE Nami::simulation)
 nami_set_warnings(nami)
 

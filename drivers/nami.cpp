@@ -1,10 +1,14 @@
-// nami: runs one Nami input deck. Exit status: 0 done, 1 error, 2 bad input,
-// 3 blow-up (reported with step, time and worst particle).
+// nami: runs one Nami input deck. Exit status: 0 done, 1 error (a failed
+// write, named with its path), 2 bad input (the deck, the output directory,
+// a run too large for the memory, a checkpoint of another deck), 3 blow-up
+// (reported with step, time and worst particle). A failure on any rank ends
+// the whole job, its message printed once (JobFailure).
 //
 // Sample runs:
 //   mpirun -np 2 build/drivers/nami inputs/particle_block.xml
 //   mpirun -np 2 build/drivers/nami inputs/particle_block.xml --set "Scene/Particle Spacing=0.0025"
 //   build/drivers/nami --print-defaults 3 > my_run.xml
+//   mpirun -np 4 build/drivers/nami inputs/dam_break_3d.xml --dry-run   # particles and memory per rank
 #include <iostream>
 #include <string>
 #include <vector>
@@ -12,15 +16,19 @@
 #include <Teuchos_DefaultComm.hpp>
 #include <Teuchos_GlobalMPISession.hpp>
 
+#include "JobFailure.hpp"
 #include "input/DefaultsWriter.hpp"
 #include "input/InputValidation.hpp"
+#include "io/AbandonedFiles.hpp"
 #include "simulation/BlowUpCheck.hpp"
 #include "simulation/InputSchema.hpp"
+#include "simulation/RunPreflight.hpp"
 #include "simulation/Simulation.hpp"
 
 namespace {
 const char* usage =
-    "usage: nami INPUT.xml [--set Path/To/Parameter=value ...] [--restart CHECKPOINT.h5]\n"
+    "usage: nami INPUT.xml [--set Path/To/Parameter=value ...] [--restart CHECKPOINT.h5] [--dry-run]\n"
+    "       --dry-run: check the deck, print the particles and memory per rank, build and write nothing\n"
     "       nami --print-defaults [2|3]   print the complete documented input with every default\n"
     "       nami --help\n";
 
@@ -29,6 +37,7 @@ struct Arguments {
   std::vector<std::string> overrides;
   std::string restart;
   int printDefaults = 0;  // dimension to print, 0 = run
+  bool dryRun = false;
 };
 
 Arguments parse(int argc, char* argv[])
@@ -47,6 +56,8 @@ Arguments parse(int argc, char* argv[])
     } else if (a == "--restart") {
       if (i + 1 >= argc) throw nami::InputError("--restart needs a checkpoint file");
       args.restart = argv[++i];
+    } else if (a == "--dry-run") {
+      args.dryRun = true;
     } else if (a.rfind("--set=", 0) == 0) {
       args.overrides.push_back(a.substr(6));
     } else if (a.rfind("-", 0) == 0) {
@@ -67,15 +78,21 @@ int main(int argc, char* argv[])
 {
   Teuchos::GlobalMPISession mpi(&argc, &argv, nullptr);
   auto comm = Teuchos::DefaultComm<int>::getComm();
-  const bool root = comm->getRank() == 0;
+  nami::JobFailure failure;
   try {
     const Arguments args = parse(argc, argv);
     if (args.printDefaults != 0) {
-      if (root) nami::writeDocumentedDefaults(std::cout, *nami::validInput(args.printDefaults));
+      if (comm->getRank() == 0) nami::writeDocumentedDefaults(std::cout, *nami::validInput(args.printDefaults));
       return 0;
     }
     const auto input = nami::loadInput(args.input, args.overrides);
-    if (input->get<int>("Dimension") == 2) {
+    const int dim = input->get<int>("Dimension");
+    if (args.dryRun) {
+      if (dim == 2)
+        nami::dryRun<2>(*comm, *input, std::cout);
+      else
+        nami::dryRun<3>(*comm, *input, std::cout);
+    } else if (dim == 2) {
       nami::Simulation<2> simulation(comm, *input, args.restart);
       simulation.run(std::cout);
     } else {
@@ -83,14 +100,11 @@ int main(int argc, char* argv[])
       simulation.run(std::cout);
     }
   } catch (const nami::InputError& e) {
-    if (root) std::cerr << "nami: input error:\n" << e.what() << std::endl;
-    return 2;
+    return failure.end(2, std::string("input error:\n") + e.what(), nami::abandonedHdf5Files() > 0);
   } catch (const nami::BlowUpError& e) {
-    if (root) std::cerr << "nami: " << e.what() << std::endl;
-    return 3;
+    return failure.end(3, e.what(), nami::abandonedHdf5Files() > 0);
   } catch (const std::exception& e) {
-    std::cerr << "nami: rank " << comm->getRank() << ": " << e.what() << std::endl;
-    return 1;
+    return failure.end(1, e.what(), nami::abandonedHdf5Files() > 0);
   }
   return 0;
 }

@@ -1,3 +1,3 @@
 nami_add_package(core
-  SOURCES Kernel.cpp KernelParameters.cpp CellGrid.cpp ParticleSet.cpp RawMpi.cpp ReproducibleMean.cpp
+  SOURCES Kernel.cpp KernelParameters.cpp CellGrid.cpp ParticleSet.cpp RawMpi.cpp AgreedError.cpp ReproducibleMean.cpp
   DEPENDS Nami::input nami_trilinos)

@@ -9,7 +9,9 @@
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
+#include <filesystem>
 #include <set>
+#include <system_error>
 
 #include "input/ParameterSpec.hpp"
 #include "input/PointValidator.hpp"
@@ -281,6 +283,9 @@ void validateInput(ParameterList& input, const ParameterList& valid, const std::
 Teuchos::RCP<ParameterList> readInputFile(const std::string& path)
 {
   const std::string file = "input file " + inQuotes(path) + ": ";
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec))
+    throw InputError(file + "is a directory; accepted: an XML file (a ParameterList named 'Nami')");
   if (std::FILE* handle = std::fopen(path.c_str(), "r"))
     std::fclose(handle);
   else

@@ -7,6 +7,7 @@
 
 #include <Teuchos_Comm.hpp>
 
+#include "core/AgreedError.hpp"
 #include "core/RawMpi.hpp"
 #include "io/detail/FieldRows.hpp"
 #include "io/detail/Hdf5.hpp"
@@ -18,35 +19,40 @@ using detail::H5Handle;
 
 // Bumped whenever the layout changes, so that an old build refuses a new file
 // instead of misreading it.
-constexpr long long formatVersion = 1;
+constexpr long long formatVersion = 2;
 
 template <int Dim>
 void writeFile(const std::string& file, const ParticleSet<Dim>& particles, const CheckpointState& state, MPI_Comm comm)
 {
-  H5Handle h5 = detail::createParallelFile(file, comm);
-  detail::writeAttribute(h5.get(), "nami_checkpoint", formatVersion);
-  detail::writeAttribute(h5.get(), "dimension", static_cast<long long>(Dim));
-  detail::writeAttribute(h5.get(), "time", state.time);
-  detail::writeAttribute(h5.get(), "step", static_cast<long long>(state.step));
-  {
-    H5Handle scalars(H5Gcreate2(h5.get(), "scalars", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose,
-                     "cannot create group /scalars");
-    for (const auto& [name, value] : state.scalars) detail::writeAttribute(scalars.get(), name, value);
-  }
+  detail::writeParallelFile(file, comm, [&](hid_t h5) {
+    detail::writeAttribute(h5, "nami_checkpoint", formatVersion);
+    detail::writeAttribute(h5, "dimension", static_cast<long long>(Dim));
+    detail::writeAttribute(h5, "time", state.time);
+    detail::writeAttribute(h5, "step", static_cast<long long>(state.step));
+    {
+      H5Handle scalars(H5Gcreate2(h5, "scalars", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose,
+                       "cannot create group /scalars");
+      for (const auto& [name, value] : state.scalars) detail::writeAttribute(scalars.get(), name, value);
+    }
+    {
+      H5Handle provenance(H5Gcreate2(h5, "provenance", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose,
+                          "cannot create group /provenance");
+      for (const auto& [name, text] : state.provenance) detail::writeText(provenance.get(), name, text, comm);
+    }
 
-  const detail::RowBlock block = detail::stackRows(particles.numOwned(), comm);
-  detail::writeRows(h5.get(), "id", H5T_STD_I64LE, H5T_NATIVE_LLONG, particles.ids(), block, 0);
-  H5Handle fields(H5Gcreate2(h5.get(), "fields", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose,
-                  "cannot create group /fields");
-  // fieldNames() is sorted, hence the same on every rank, as the collective
-  // dataset creation below requires.
-  for (const std::string& name : particles.fieldNames()) {
-    const ConstFieldView f = particles.field(name);
-    const std::vector<double> rows = detail::ownedRows(f, particles.numOwned());
-    detail::writeRows(fields.get(), name, H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, rows.data(), block, f.components);
-  }
-  fields.close("cannot close group /fields");
-  detail::flushAndClose(h5, file);
+    const detail::RowBlock block = detail::stackRows(particles.numOwned(), comm);
+    detail::writeRows(h5, "id", H5T_STD_I64LE, H5T_NATIVE_LLONG, particles.ids(), block, 0);
+    H5Handle fields(H5Gcreate2(h5, "fields", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose,
+                    "cannot create group /fields");
+    // fieldNames() is sorted, hence the same on every rank, as the collective
+    // dataset creation below requires.
+    for (const std::string& name : particles.fieldNames()) {
+      const ConstFieldView f = particles.field(name);
+      const std::vector<double> rows = detail::ownedRows(f, particles.numOwned());
+      detail::writeRows(fields.get(), name, H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, rows.data(), block, f.components);
+    }
+    fields.close("cannot close group /fields");
+  });
 }
 }  // namespace
 
@@ -64,11 +70,12 @@ void writeCheckpoint(const std::string& path, const ParticleSet<Dim>& particles,
     error = e.what();
   }
   // Every rank has closed the file (or failed) past this point.
-  if (!detail::onAllRanks(error.empty(), comm)) {
+  error = agreedError(*particles.comm(), error);
+  if (!error.empty()) {
     std::error_code ignored;
-    if (root && std::filesystem::is_regular_file(tmp, ignored)) std::filesystem::remove(tmp, ignored);
-    throw std::runtime_error("checkpoint \"" + path +
-                             "\" not written: " + (error.empty() ? std::string("another rank failed") : error));
+    if (root && std::filesystem::is_regular_file(std::filesystem::symlink_status(tmp, ignored)))
+      std::filesystem::remove(tmp, ignored);
+    throw std::runtime_error("checkpoint \"" + path + "\" not written (the previous one is kept): " + error);
   }
   // Rename replaces the old checkpoint atomically: a reader sees the old file
   // or the new one, never a partial one.
@@ -109,6 +116,11 @@ std::unique_ptr<ParticleSet<Dim>> readCheckpoint(const std::string& path,
       H5Handle scalars(H5Gopen2(h5.get(), "scalars", H5P_DEFAULT), H5Gclose, "no group /scalars");
       for (const std::string& name : detail::attributeNames(scalars.get()))
         read.scalars[name] = detail::readDoubleAttribute(scalars.get(), name);
+    }
+    {
+      H5Handle provenance(H5Gopen2(h5.get(), "provenance", H5P_DEFAULT), H5Gclose, "no group /provenance");
+      for (const std::string& name : detail::linkNames(provenance.get()))
+        read.provenance[name] = detail::readText(provenance.get(), name);
     }
 
     const std::vector<hsize_t> idShape = detail::datasetShape(h5.get(), "id");

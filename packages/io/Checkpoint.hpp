@@ -4,8 +4,9 @@
 //
 // File layout: attributes nami_checkpoint (format version), dimension, time,
 // step; dataset /id (int64, N); /fields/<name> (double, N x components) for
-// every field; group /scalars with one double attribute per state scalar.
-// Rows are owned particles only, in rank order of the writing run.
+// every field; group /scalars with one double attribute per state scalar;
+// group /provenance with one text (a byte dataset) per entry. Rows are owned
+// particles only, in rank order of the writing run.
 #include <map>
 #include <memory>
 #include <string>
@@ -21,6 +22,9 @@ struct CheckpointState {
   double time = 0.0;
   long step = 0;
   std::map<std::string, double> scalars;
+  /// What the state depends on (the deck's dimension, spacing, kernel, scene),
+  /// as text, for the restarted run to compare with its own.
+  std::map<std::string, std::string> provenance;
 };
 
 /// Collective. Writes `path + ".tmp"`, then renames it to `path` once every

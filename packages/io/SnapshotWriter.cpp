@@ -9,6 +9,7 @@
 
 #include <Teuchos_Comm.hpp>
 
+#include "core/AgreedError.hpp"
 #include "core/RawMpi.hpp"
 #include "io/detail/FieldRows.hpp"
 #include "io/detail/Hdf5.hpp"
@@ -53,19 +54,10 @@ std::vector<XdmfAttribute> attributesOf(const ParticleSet<Dim>& particles, const
 
 // Rank 0 runs `action`; every rank learns whether it threw, and throws too.
 template <class Action>
-void onRootAgreed(bool root, MPI_Comm comm, const std::string& what, Action action)
+void onRootAgreed(const Teuchos::Comm<int>& comm, const std::string& what, Action action)
 {
-  std::string error;
-  if (root) {
-    try {
-      action();
-    } catch (const std::exception& e) {
-      error = e.what();
-    }
-  }
-  int failed = error.empty() ? 0 : 1;
-  MPI_Bcast(&failed, 1, MPI_INT, 0, comm);
-  if (failed) throw std::runtime_error(what + (root ? ": " + error : std::string(" (on rank 0)")));
+  const std::string error = rootActionError(comm, comm.getRank() == 0, action);
+  if (!error.empty()) throw std::runtime_error(what + ": " + error);
 }
 }  // namespace
 
@@ -100,7 +92,7 @@ void SnapshotWriter<Dim>::write(const ParticleSet<Dim>& particles, double time, 
   detail::Hdf5Quiet quiet;
   const MPI_Comm comm = rawMpiComm(*particles.comm());
   const bool root = particles.comm()->getRank() == 0;
-  onRootAgreed(root, comm, "cannot create snapshot directory \"" + directory_ + "\"",
+  onRootAgreed(*particles.comm(), "cannot create snapshot directory \"" + directory_ + "\"",
                [&] { std::filesystem::create_directories(directory_); });
 
   const std::string path = snapshotPath(step);
@@ -108,39 +100,44 @@ void SnapshotWriter<Dim>::write(const ParticleSet<Dim>& particles, double time, 
   detail::RowBlock block;
   std::string error;
   try {
-    detail::H5Handle h5 = detail::createParallelFile(path, comm);
-    detail::writeAttribute(h5.get(), "time", time);
-    detail::writeAttribute(h5.get(), "step", static_cast<long long>(step));
-    block = detail::stackRows(n, comm);
-    detail::writeRows(h5.get(), "id", H5T_STD_I64LE, H5T_NATIVE_LLONG, particles.ids(), block, 0);
-    // Point i is vertex cell i. ParaView's XDMF 2 reader makes these cells
-    // itself, its XDMF 3 reader only from an explicit list; without cells it
-    // draws nothing but Point Gaussians.
-    std::vector<long long> vertices(n);
-    std::iota(vertices.begin(), vertices.end(), static_cast<long long>(block.offset));
-    detail::writeRows(h5.get(), "connectivity", H5T_STD_I64LE, H5T_NATIVE_LLONG, vertices.data(), block, 0);
-    // Three coordinates in 2D as well: ParaView's XYZ geometry wants them.
-    const std::vector<double> x = detail::ownedRows(particles.field(fields::position), n, 3);
-    detail::writeRows(h5.get(), "position", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, x.data(), block, 3);
-    for (const XdmfAttribute& a : attributes) {
-      if (a.integer) continue;  // /id, written above
-      const std::vector<double> rows = detail::ownedRows(particles.field(a.name), n, a.columns);
-      detail::writeRows(h5.get(), a.name, H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, rows.data(), block,
-                        a.columns == 1 ? 0 : a.columns);
-    }
-    detail::flushAndClose(h5, path);
+    detail::writeParallelFile(path, comm, [&](hid_t h5) {
+      detail::writeAttribute(h5, "time", time);
+      detail::writeAttribute(h5, "step", static_cast<long long>(step));
+      block = detail::stackRows(n, comm);
+      detail::writeRows(h5, "id", H5T_STD_I64LE, H5T_NATIVE_LLONG, particles.ids(), block, 0);
+      // Point i is vertex cell i. ParaView's XDMF 2 reader makes these cells
+      // itself, its XDMF 3 reader only from an explicit list; without cells it
+      // draws nothing but Point Gaussians.
+      std::vector<long long> vertices(n);
+      std::iota(vertices.begin(), vertices.end(), static_cast<long long>(block.offset));
+      detail::writeRows(h5, "connectivity", H5T_STD_I64LE, H5T_NATIVE_LLONG, vertices.data(), block, 0);
+      // Three coordinates in 2D as well: ParaView's XYZ geometry wants them.
+      const std::vector<double> x = detail::ownedRows(particles.field(fields::position), n, 3);
+      detail::writeRows(h5, "position", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, x.data(), block, 3);
+      for (const XdmfAttribute& a : attributes) {
+        if (a.integer) continue;  // /id, written above
+        const std::vector<double> rows = detail::ownedRows(particles.field(a.name), n, a.columns);
+        detail::writeRows(h5, a.name, H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, rows.data(), block,
+                          a.columns == 1 ? 0 : a.columns);
+      }
+    });
   } catch (const std::exception& e) {
     error = e.what();
   }
-  if (!detail::onAllRanks(error.empty(), comm))
-    throw std::runtime_error("snapshot \"" + path +
-                             "\" not written: " + (error.empty() ? std::string("another rank failed") : error));
+  error = agreedError(*particles.comm(), error);
+  if (!error.empty()) {
+    // The index still lists only whole snapshots; the cut-off file goes.
+    std::error_code ignored;
+    if (root && std::filesystem::is_regular_file(std::filesystem::symlink_status(path, ignored)))
+      std::filesystem::remove(path, ignored);
+    throw std::runtime_error("snapshot \"" + path + "\" not written: " + error);
+  }
 
   // Every rank keeps the same list, so that any of them could write it; only
   // rank 0 does, after every rank has closed the snapshot it points to.
   XdmfIndex updated = index_;
   updated.add({fileName(prefix_, step), time, step, static_cast<GlobalId>(block.total), attributes});
-  onRootAgreed(root, comm, "cannot update XDMF index \"" + index_.path() + "\"", [&] { updated.save(); });
+  onRootAgreed(*particles.comm(), "cannot update XDMF index \"" + index_.path() + "\"", [&] { updated.save(); });
   index_ = std::move(updated);
 }
 

@@ -1,7 +1,9 @@
 #include "io/XdmfIndex.hpp"
 
 #include <algorithm>
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -162,12 +164,19 @@ void XdmfIndex::save() const
      << "  </Domain>\n"
      << "</Xdmf>\n";
 
+  // A failed write (a full disk) leaves the old index as it was.
   const std::string tmp = path_ + ".tmp";
   {
+    errno = 0;
     std::ofstream out(tmp, std::ios::trunc);
     out << os.str();
-    out.flush();
-    if (!out) throw std::runtime_error("cannot write XDMF index \"" + tmp + "\"");
+    out.close();
+    if (!out) {
+      const std::string reason = errno ? std::strerror(errno) : "the stream failed";
+      std::error_code ignored;
+      std::filesystem::remove(tmp, ignored);
+      throw std::runtime_error("cannot write XDMF index \"" + tmp + "\": " + reason);
+    }
   }
   std::error_code ec;
   std::filesystem::rename(tmp, path_, ec);

@@ -1,15 +1,21 @@
 #include "probes/ProbeSeries.hpp"
 
 #include <algorithm>
+#include <cerrno>
 #include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <exception>
+#include <filesystem>
 #include <sstream>
 #include <stdexcept>
+#include <system_error>
 
 #include <Teuchos_CommHelpers.hpp>
+
+#include "core/AgreedError.hpp"
 
 namespace nami {
 
@@ -24,8 +30,11 @@ void appendNumber(std::string& line, double value)
 
 std::ofstream openFile(const std::string& path, std::ios::openmode mode)
 {
+  errno = 0;
   std::ofstream out(path, mode);
-  if (!out) throw std::runtime_error("probe series: cannot open \"" + path + "\" for writing");
+  if (!out)
+    throw std::runtime_error("probe series: cannot open \"" + path + "\" for writing" +
+                             (errno ? std::string(": ") + std::strerror(errno) : std::string()));
   return out;
 }
 
@@ -69,8 +78,11 @@ KeptRows truncateAfter(const std::string& path, const std::string& header, doubl
   const std::string temporary = path + ".tmp";
   {
     std::ofstream out = openFile(temporary, std::ios::out | std::ios::trunc | std::ios::binary);
+    errno = 0;
     out << rows << std::flush;
-    if (!out) throw std::runtime_error("probe series: cannot write \"" + temporary + "\"");
+    if (!out)
+      throw std::runtime_error("probe series: cannot write \"" + temporary + "\"" +
+                               (errno ? std::string(": ") + std::strerror(errno) : std::string()));
   }
   if (std::rename(temporary.c_str(), path.c_str()) != 0)
     throw std::runtime_error("probe series: cannot replace \"" + path + "\" by \"" + temporary + "\"");
@@ -105,46 +117,79 @@ ProbeSeries::ProbeSeries(std::string path, std::vector<std::string> columnNames,
                          Teuchos::RCP<const Comm> comm)
     : ProbeSeries(Resumed{}, std::move(path), std::move(columnNames), sampleInterval, std::move(comm))
 {
-  startFile();
+  startFileOnAllRanks();
+}
+
+void ProbeSeries::startFileOnAllRanks()
+{
+  std::string error;
+  try {
+    startFile();
+  } catch (const std::exception& e) {
+    error = e.what();
+  }
+  if (!comm_.is_null()) error = agreedError(*comm_, error);
+  if (!error.empty()) throw std::runtime_error(error);
 }
 
 void ProbeSeries::startFile()
 {
   if (!writer_) return;
   out_ = openFile(path_, std::ios::out | std::ios::trunc);
-  out_ << header(names_) << '\n' << std::flush;
+  written_ = 0;
+  append(header(names_) + '\n');
+}
+
+void ProbeSeries::append(const std::string& text)
+{
+  errno = 0;
+  out_ << text << std::flush;
+  if (out_) {
+    written_ += text.size();
+    return;
+  }
+  // A full disk may have taken part of the text: cut the file back to its
+  // last whole line, so that it ends as the last good sample left it.
+  const std::string reason = errno ? std::strerror(errno) : "the stream failed";
+  out_.close();
+  std::error_code ignored;
+  if (std::filesystem::is_regular_file(path_, ignored)) std::filesystem::resize_file(path_, written_, ignored);
+  throw std::runtime_error("probe series: cannot write to \"" + path_ + "\": " + reason);
 }
 
 ProbeSeries ProbeSeries::resume(std::string path, std::vector<std::string> columnNames, double sampleInterval,
                                 double restartTime, Teuchos::RCP<const Comm> comm)
 {
   ProbeSeries series(Resumed{}, std::move(path), std::move(columnNames), sampleInterval, std::move(comm));
-  // What rank 0 found, for every rank: status (0 new, 1 resumed, 2 failed), origin, last kept time.
+  // What rank 0 found, for every rank: resumed (1) or new (0), origin, last kept time.
   // A failure is shared before anyone throws, so that no rank waits for the others forever.
   double found[3] = {0.0, 0.0, 0.0};
-  std::exception_ptr failure;
+  std::string error;
   if (series.writer_) {
     try {
       const KeptRows kept = truncateAfter(series.path_, header(series.names_), restartTime);
-      if (kept.any) series.out_ = openFile(series.path_, std::ios::out | std::ios::app);
+      if (kept.any) {
+        series.out_ = openFile(series.path_, std::ios::out | std::ios::app);
+        series.written_ = std::filesystem::file_size(series.path_);
+      }
       found[0] = kept.any ? 1.0 : 0.0;
       found[1] = kept.first;
       found[2] = kept.last;
-    } catch (...) {
-      failure = std::current_exception();
-      found[0] = 2.0;
+    } catch (const std::exception& e) {
+      error = e.what();
     }
   }
-  if (!series.comm_.is_null()) Teuchos::broadcast(*series.comm_, 0, 3, found);
-
-  if (failure) std::rethrow_exception(failure);
-  if (found[0] == 2.0) throw std::runtime_error("probe series: rank 0 could not resume \"" + series.path_ + "\"");
+  if (!series.comm_.is_null()) {
+    error = agreedError(*series.comm_, error);
+    if (error.empty()) Teuchos::broadcast(*series.comm_, 0, 3, found);
+  }
+  if (!error.empty()) throw std::runtime_error(error);
   if (found[0] == 1.0) {
     series.started_ = true;
     series.origin_ = found[1];
     series.schedule(found[2]);
   } else {
-    series.startFile();
+    series.startFileOnAllRanks();
   }
   return series;
 }
@@ -175,19 +220,26 @@ void ProbeSeries::record(double time, const std::vector<double>& values)
     origin_ = time;
   }
   schedule(time);
-  if (!writer_) return;
-  if (values.size() != names_.size())
-    throw std::invalid_argument("probe series \"" + path_ + "\": " + std::to_string(values.size()) + " values for " +
-                                std::to_string(names_.size()) + " columns");
-  std::string line;
-  appendNumber(line, time);
-  for (double v : values) {
-    line += ", ";
-    appendNumber(line, v);
+  std::string error;
+  if (writer_) {
+    if (values.size() != names_.size())
+      throw std::invalid_argument("probe series \"" + path_ + "\": " + std::to_string(values.size()) + " values for " +
+                                  std::to_string(names_.size()) + " columns");
+    std::string line;
+    appendNumber(line, time);
+    for (double v : values) {
+      line += ", ";
+      appendNumber(line, v);
+    }
+    line += '\n';
+    try {
+      append(line);
+    } catch (const std::exception& e) {
+      error = e.what();
+    }
   }
-  line += '\n';
-  out_ << line << std::flush;
-  if (!out_) throw std::runtime_error("probe series: cannot write to \"" + path_ + "\"");
+  if (!comm_.is_null()) error = agreedError(*comm_, error);
+  if (!error.empty()) throw std::runtime_error(error);
 }
 
 }  // namespace nami

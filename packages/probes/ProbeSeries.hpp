@@ -12,8 +12,12 @@
 // exactly the same points as an uninterrupted one.
 //
 // With a communicator, only its rank 0 touches the file; every rank keeps the
-// same schedule, so due() agrees everywhere. Without one (null), this process
-// writes.
+// same schedule, so due() agrees everywhere, and learns of a failed write
+// (the constructor and record() are then collective). Without one (null),
+// this process writes. A failed write (a full disk) throws
+// std::runtime_error naming the file and the reason, after cutting the file
+// back to its last whole line.
+#include <cstdint>
 #include <fstream>
 #include <string>
 #include <vector>
@@ -59,7 +63,8 @@ class ProbeSeries {
   double nextSampleTime() const { return next_; }
 
   /// Appends the row "time, values..." (one value per column; read on the
-  /// writing rank only) and schedules the next sample.
+  /// writing rank only) and schedules the next sample. Throws
+  /// std::runtime_error on every rank when the write failed.
   void record(double time, const std::vector<double>& values);
 
   /// The header line, without its line break.
@@ -70,6 +75,10 @@ class ProbeSeries {
   ProbeSeries(Resumed, std::string path, std::vector<std::string> columnNames, double sampleInterval,
               Teuchos::RCP<const Comm> comm);
   void startFile();
+  /// startFile() on the writer; throws on every rank when it failed.
+  void startFileOnAllRanks();
+  /// Writes and flushes `text`; on failure cuts the file back and throws.
+  void append(const std::string& text);
   void schedule(double recordedTime);
 
   std::string path_;
@@ -78,8 +87,9 @@ class ProbeSeries {
   Teuchos::RCP<const Comm> comm_;
   bool writer_;
   std::ofstream out_;
-  bool started_ = false;  // whether the series has a row, and so a grid origin
-  double origin_ = 0.0;   // t_0
+  std::uintmax_t written_ = 0;  // bytes of whole lines in the file
+  bool started_ = false;        // whether the series has a row, and so a grid origin
+  double origin_ = 0.0;         // t_0
   double next_ = 0.0;
 };
 

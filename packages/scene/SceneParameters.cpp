@@ -1,15 +1,12 @@
 #include "scene/SceneParameters.hpp"
 
-#include "input/InputValidation.hpp"
 #include "input/ParameterSpec.hpp"
 #include "scene/Drop.hpp"
 #include "scene/ExtraParticles.hpp"
 #include "scene/InitialFlow.hpp"
 #include "scene/LatticePerturbation.hpp"
 #include "scene/ParticleBuilder.hpp"
-#include "scene/TankWalls.hpp"
-
-#include <cmath>
+#include "scene/SceneLayout.hpp"
 
 namespace nami {
 
@@ -60,97 +57,22 @@ double referenceDensity(const Teuchos::ParameterList& sceneList)
   return sceneList.get<double>("Reference Density");
 }
 
-namespace {
-template <int Dim>
-Point<Dim> pointOf(const Teuchos::ParameterList& list, const std::string& name)
-{
-  const auto values = list.get<Teuchos::Array<double>>(name);
-  Point<Dim> p;
-  for (int a = 0; a < Dim; ++a) p[a] = values[a];
-  return p;
-}
-
-template <int Dim>
-void requireBox(const Point<Dim>& lo, const Point<Dim>& hi, double minWidth, const std::string& path)
-{
-  for (int a = 0; a < Dim; ++a)
-    if (!(hi[a] - lo[a] >= minWidth))
-      throw InputError(path + ": the upper corner must exceed the lower corner by at least one Particle Spacing (" +
-                       std::to_string(minWidth) + ") on every axis; axis " + std::to_string(a) + " has " +
-                       std::to_string(lo[a]) + " and " + std::to_string(hi[a]));
-}
-
-template <int Dim>
-bool inside(const Point<Dim>& p, const Point<Dim>& lo, const Point<Dim>& hi)
-{
-  for (int a = 0; a < Dim; ++a)
-    if (p[a] < lo[a] || p[a] > hi[a]) return false;
-  return true;
-}
-}  // namespace
-
 template <int Dim>
 std::unique_ptr<ParticleSet<Dim>> buildScene(const Teuchos::RCP<const Teuchos::Comm<int>>& comm,
                                              const Teuchos::ParameterList& sceneList, const Kernel<Dim>& kernel)
 {
-  const double dx = particleSpacing(sceneList);
-  const std::string type = sceneList.get<std::string>("Type");
-  const bool exactPressure = sceneList.get<std::string>("Initial Pressure") == "Exact";
-  if (exactPressure && type != "Drop")
-    throw InputError(
-        "parameter 'Nami/Scene/Initial Pressure' = 'Exact' needs a scene with an exact solution, and "
-        "Type '" +
-        type + "' has none; accepted with Type 'Drop' only");
-  std::vector<LatticeBox<Dim>> boxes;
-  DropSettings<Dim> drop;
-  if (type == "Block") {
-    const auto& block = sceneList.sublist("Block");
-    const auto lo = pointOf<Dim>(block, "Lower Corner"), hi = pointOf<Dim>(block, "Upper Corner");
-    requireBox<Dim>(lo, hi, dx, "Nami/Scene/Block");
-    boxes.emplace_back(lo, hi, dx, ParticleKind::Fluid);
-  } else if (type == "Drop") {
-    drop = dropFromParameters<Dim>(sceneList.sublist("Drop"), dx);
-    appendDropLattice<Dim>(boxes, drop, dx);
-  } else {
-    const auto& tank = sceneList.sublist("Tank");
-    const auto& column = sceneList.sublist("Water Column");
-    const auto tankLo = pointOf<Dim>(tank, "Inner Lower Corner"), tankHi = pointOf<Dim>(tank, "Inner Upper Corner");
-    const auto lo = pointOf<Dim>(column, "Lower Corner"), hi = pointOf<Dim>(column, "Upper Corner");
-    requireBox<Dim>(tankLo, tankHi, dx, "Nami/Scene/Tank");
-    requireBox<Dim>(lo, hi, dx, "Nami/Scene/Water Column");
-    if (!inside<Dim>(lo, tankLo, tankHi) || !inside<Dim>(hi, tankLo, tankHi))
-      throw InputError("Nami/Scene/Water Column: the column must lie inside the tank's inner box");
-    boxes.emplace_back(lo, hi, dx, ParticleKind::Fluid);
-    int layers = tank.get<int>("Wall Layers");
-    if (layers == 0) layers = static_cast<int>(std::ceil(kernel.support() / dx - 1e-9));
-    appendTankWalls<Dim>(boxes, tankLo, tankHi, layers, dx);
-    const auto& obstacle = sceneList.sublist("Obstacle");
-    if (obstacle.get<bool>("Enabled")) {
-      const auto oLo = pointOf<Dim>(obstacle, "Lower Corner"), oHi = pointOf<Dim>(obstacle, "Upper Corner");
-      requireBox<Dim>(oLo, oHi, dx, "Nami/Scene/Obstacle");
-      appendSolidBox<Dim>(boxes, oLo, oHi, dx);
-    }
-  }
-  GlobalId latticeEnd = 0;
-  for (const auto& box : boxes) latticeEnd += box.count();
-  const auto extras = extraParticlesFromParameters<Dim>(sceneList.sublist("Extra Fluid Particles"));
-  requireClearOfLattice<Dim>(extras, boxes);
-  appendExtraParticles<Dim>(boxes, extras, dx);
-
+  const SceneLayout<Dim> layout = sceneLayout<Dim>(sceneList, kernel);
+  const double dx = layout.spacing;
   const double rho0 = referenceDensity(sceneList);
-  auto particles = buildParticles<Dim>(comm, boxes, rho0 / latticeSum(kernel, dx));
+  auto particles = buildParticles<Dim>(comm, layout.boxes, rho0 / latticeSum(kernel, dx));
   const auto& perturbation = sceneList.sublist("Perturbation");
   perturbLattice<Dim>(*particles, perturbation.get<double>("Amplitude") * dx,
-                      static_cast<std::uint64_t>(perturbation.get<int>("Seed")), 0, latticeEnd);
-  if (type == "Drop") setDropInitialState<Dim>(*particles, drop, rho0, exactPressure, 0, latticeEnd);
-  setExtraParticleState<Dim>(*particles, extras, latticeEnd);
+                      static_cast<std::uint64_t>(perturbation.get<int>("Seed")), 0, layout.latticeEnd);
+  if (sceneList.get<std::string>("Type") == "Drop")
+    setDropInitialState<Dim>(*particles, layout.drop, rho0, sceneList.get<std::string>("Initial Pressure") == "Exact",
+                             0, layout.latticeEnd);
+  setExtraParticleState<Dim>(*particles, layout.extras, layout.latticeEnd);
   return particles;
-}
-
-template <int Dim>
-GlobalId extraParticleCount(const Teuchos::ParameterList& sceneList)
-{
-  return static_cast<GlobalId>(extraParticlesFromParameters<Dim>(sceneList.sublist("Extra Fluid Particles")).size());
 }
 
 template <int Dim>
@@ -164,8 +86,6 @@ template std::unique_ptr<ParticleSet<2>> buildScene<2>(const Teuchos::RCP<const 
                                                        const Teuchos::ParameterList&, const Kernel<2>&);
 template std::unique_ptr<ParticleSet<3>> buildScene<3>(const Teuchos::RCP<const Teuchos::Comm<int>>&,
                                                        const Teuchos::ParameterList&, const Kernel<3>&);
-template GlobalId extraParticleCount<2>(const Teuchos::ParameterList&);
-template GlobalId extraParticleCount<3>(const Teuchos::ParameterList&);
 template void requireExtraParticlesInside<2>(const Teuchos::ParameterList&, const Point<2>&, const Point<2>&);
 template void requireExtraParticlesInside<3>(const Teuchos::ParameterList&, const Point<3>&, const Point<3>&);
 

@@ -16,7 +16,8 @@ void declareSceneParameters(Teuchos::ParameterList& valid, int dim);
 double particleSpacing(const Teuchos::ParameterList& sceneList);
 double referenceDensity(const Teuchos::ParameterList& sceneList);
 
-/// The particles of a validated "Scene" sublist, each rank holding a share.
+/// The particles of a validated "Scene" sublist (its SceneLayout), each rank
+/// holding a share; throws InputError as sceneLayout does.
 /// The kernel sets the automatic number of wall layers and the particle mass,
 /// rho0 dx^Dim / latticeSum, so that the summation density at rest is rho0.
 /// IDs: the lattice first (perturbed if asked), then the Extra Fluid
@@ -25,10 +26,6 @@ double referenceDensity(const Teuchos::ParameterList& sceneList);
 template <int Dim>
 std::unique_ptr<ParticleSet<Dim>> buildScene(const Teuchos::RCP<const Teuchos::Comm<int>>& comm,
                                              const Teuchos::ParameterList& sceneList, const Kernel<Dim>& kernel);
-
-/// Number of Extra Fluid Particles: the last IDs of a freshly built scene.
-template <int Dim>
-GlobalId extraParticleCount(const Teuchos::ParameterList& sceneList);
 
 /// Throws InputError when an extra particle lies outside [lower, upper].
 template <int Dim>

@@ -1,4 +1,5 @@
 nami_add_package(simulation
   SOURCES InputSchema.cpp RunParameters.cpp ParticleStatistics.cpp TimeStepControl.cpp BlowUpCheck.cpp
-          PeriodicScene.cpp ProbeRecorder.cpp RunDiagnostics.cpp RunSummary.cpp StabilityGuard.cpp Simulation.cpp
+          PeriodicScene.cpp ProbeRecorder.cpp ProbePlacement.cpp OutputDirectory.cpp MemoryEstimate.cpp
+          RunPreflight.cpp RestartProvenance.cpp RunDiagnostics.cpp RunSummary.cpp StabilityGuard.cpp Simulation.cpp
   DEPENDS Nami::schemes Nami::scene Nami::probes Nami::io)

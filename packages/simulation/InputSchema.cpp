@@ -13,6 +13,7 @@ namespace nami {
 
 namespace {
 const char* dimensionName = "Dimension";
+const std::string rootName = "Nami";
 
 // The dimension decides the shape of the rest of the schema, so it is read
 // (and checked) first.
@@ -31,7 +32,7 @@ int dimensionOf(const Teuchos::ParameterList& input)
 
 Teuchos::RCP<Teuchos::ParameterList> validInput(int dim)
 {
-  auto valid = Teuchos::rcp(new Teuchos::ParameterList("Nami"));
+  auto valid = Teuchos::rcp(new Teuchos::ParameterList(rootName));
   addInteger(*valid, dimensionName, dim, 2, 3, "Spatial dimension of the run");
   declareSceneParameters(*valid, dim);
   declareKernelParameters(*valid);
@@ -50,6 +51,9 @@ void validateRunInput(Teuchos::ParameterList& input)
 Teuchos::RCP<Teuchos::ParameterList> loadInput(const std::string& path, const std::vector<std::string>& overrides)
 {
   auto input = readInputFile(path);
+  if (input->name() != rootName)
+    throw InputError("input file '" + path + "': the root ParameterList is named '" + input->name() + "'; accepted: '" +
+                     rootName + "'");
   // A "Dimension=3" override changes the schema the others are read against.
   for (const auto& assignment : overrides)
     if (assignment.rfind(std::string(dimensionName) + "=", 0) == 0) applyOverride(*input, *validInput(2), assignment);

@@ -32,56 +32,65 @@ std::vector<std::string> columns(const std::vector<std::string>& names, const st
 }  // namespace
 
 template <int Dim>
+std::unique_ptr<PressureProbes<Dim>> pressureProbesFromParameters(const Teuchos::ParameterList& probesList, double dx)
+{
+  const auto& s = probesList.sublist("Pressure Sensors");
+  const auto names = s.get<Teuchos::Array<std::string>>("Names");
+  if (names.empty()) return nullptr;
+  const auto positions = s.get<Teuchos::Array<double>>("Positions");
+  const auto normals = s.get<Teuchos::Array<double>>("Normals");
+  const std::string per = std::to_string(Dim) + " per sensor name";
+  requireLength(positions.size(), names.size() * Dim, sensorsPath + "/Positions", per);
+  requireLength(normals.size(), names.size() * Dim, sensorsPath + "/Normals", per);
+  std::vector<PressureSensor<Dim>> sensors(names.size());
+  for (std::size_t k = 0; k < sensors.size(); ++k) {
+    sensors[k].name = names[k];
+    for (int a = 0; a < Dim; ++a) {
+      sensors[k].position[a] = positions[k * Dim + a];
+      sensors[k].normal[a] = normals[k * Dim + a];
+    }
+    sensors[k].offset = s.get<double>("Offset") * dx;
+  }
+  try {
+    return std::make_unique<PressureProbes<Dim>>(sensors);
+  } catch (const std::invalid_argument& e) {
+    throw InputError(sensorsPath + ": " + e.what());
+  }
+}
+
+template <int Dim>
+std::unique_ptr<WaterLevelGauges<Dim>> waterLevelGaugesFromParameters(const Teuchos::ParameterList& probesList)
+{
+  const auto& g = probesList.sublist("Water Level Gauges");
+  const auto names = g.get<Teuchos::Array<std::string>>("Names");
+  if (names.empty()) return nullptr;
+  const auto positions = g.get<Teuchos::Array<double>>("Positions");
+  requireLength(positions.size(), names.size() * (Dim - 1), gaugesPath + "/Positions",
+                std::to_string(Dim - 1) + " per gauge name");
+  std::vector<WaterLevelGauge<Dim>> gauges(names.size());
+  for (std::size_t k = 0; k < gauges.size(); ++k) {
+    gauges[k].name = names[k];
+    for (int a = 0; a < Dim - 1; ++a) gauges[k].horizontal[a] = positions[k * (Dim - 1) + a];
+    gauges[k].bottom = g.get<double>("Bottom");
+    gauges[k].top = g.get<double>("Top");
+  }
+  try {
+    return std::make_unique<WaterLevelGauges<Dim>>(gauges);
+  } catch (const std::invalid_argument& e) {
+    throw InputError(gaugesPath + ": " + e.what());
+  }
+}
+
+template <int Dim>
 ProbeRecorder<Dim>::ProbeRecorder(const Teuchos::ParameterList& probesList, double dx, double rho0, double gravity,
                                   double referenceHeight)
-    : pressureScale_(rho0 * gravity * referenceHeight),
+    : pressure_(pressureProbesFromParameters<Dim>(probesList, dx)),
+      levels_(waterLevelGaugesFromParameters<Dim>(probesList)),
+      pressureScale_(rho0 * gravity * referenceHeight),
       timeScale_(std::sqrt(gravity / referenceHeight)),
       height_(referenceHeight),
       interval_(probesList.get<double>("Sample Interval"))
 {
-  const auto& s = probesList.sublist("Pressure Sensors");
-  const auto names = s.get<Teuchos::Array<std::string>>("Names");
-  if (!names.empty()) {
-    const auto positions = s.get<Teuchos::Array<double>>("Positions");
-    const auto normals = s.get<Teuchos::Array<double>>("Normals");
-    const std::string per = std::to_string(Dim) + " per sensor name";
-    requireLength(positions.size(), names.size() * Dim, sensorsPath + "/Positions", per);
-    requireLength(normals.size(), names.size() * Dim, sensorsPath + "/Normals", per);
-    std::vector<PressureSensor<Dim>> sensors(names.size());
-    for (std::size_t k = 0; k < sensors.size(); ++k) {
-      sensors[k].name = names[k];
-      for (int a = 0; a < Dim; ++a) {
-        sensors[k].position[a] = positions[k * Dim + a];
-        sensors[k].normal[a] = normals[k * Dim + a];
-      }
-      sensors[k].offset = s.get<double>("Offset") * dx;
-    }
-    try {
-      pressure_ = std::make_unique<PressureProbes<Dim>>(sensors);
-    } catch (const std::invalid_argument& e) {
-      throw InputError(sensorsPath + ": " + e.what());
-    }
-  }
-
-  const auto& g = probesList.sublist("Water Level Gauges");
-  const auto gaugeNames = g.get<Teuchos::Array<std::string>>("Names");
-  if (!gaugeNames.empty()) {
-    const auto positions = g.get<Teuchos::Array<double>>("Positions");
-    requireLength(positions.size(), gaugeNames.size() * (Dim - 1), gaugesPath + "/Positions",
-                  std::to_string(Dim - 1) + " per gauge name");
-    std::vector<WaterLevelGauge<Dim>> gauges(gaugeNames.size());
-    for (std::size_t k = 0; k < gauges.size(); ++k) {
-      gauges[k].name = gaugeNames[k];
-      for (int a = 0; a < Dim - 1; ++a) gauges[k].horizontal[a] = positions[k * (Dim - 1) + a];
-      gauges[k].bottom = g.get<double>("Bottom");
-      gauges[k].top = g.get<double>("Top");
-    }
-    try {
-      levels_ = std::make_unique<WaterLevelGauges<Dim>>(gauges);
-    } catch (const std::invalid_argument& e) {
-      throw InputError(gaugesPath + ": " + e.what());
-    }
-  }
 }
 
 template <int Dim>
@@ -125,5 +134,9 @@ void ProbeRecorder<Dim>::sample(const ParticleSet<Dim>& particles, const Kernel<
 }
 
 NAMI_INSTANTIATE_FOR_DIMENSIONS(ProbeRecorder)
+template std::unique_ptr<PressureProbes<2>> pressureProbesFromParameters<2>(const Teuchos::ParameterList&, double);
+template std::unique_ptr<PressureProbes<3>> pressureProbesFromParameters<3>(const Teuchos::ParameterList&, double);
+template std::unique_ptr<WaterLevelGauges<2>> waterLevelGaugesFromParameters<2>(const Teuchos::ParameterList&);
+template std::unique_ptr<WaterLevelGauges<3>> waterLevelGaugesFromParameters<3>(const Teuchos::ParameterList&);
 
 }  // namespace nami

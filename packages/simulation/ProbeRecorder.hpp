@@ -19,6 +19,17 @@ class PressureProbes;
 template <int Dim>
 class WaterLevelGauges;
 
+/// The pressure sensors of a validated "Probes" sublist (normals normalised),
+/// or null when it names none. Throws InputError for Positions or Normals of
+/// the wrong length, a zero normal or a negative offset.
+template <int Dim>
+std::unique_ptr<PressureProbes<Dim>> pressureProbesFromParameters(const Teuchos::ParameterList& probesList, double dx);
+
+/// The water-level gauges of a validated "Probes" sublist, or null when it
+/// names none. Throws InputError for Positions of the wrong length or Top <= Bottom.
+template <int Dim>
+std::unique_ptr<WaterLevelGauges<Dim>> waterLevelGaugesFromParameters(const Teuchos::ParameterList& probesList);
+
 template <int Dim>
 class ProbeRecorder {
  public:

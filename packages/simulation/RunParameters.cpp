@@ -70,6 +70,12 @@ void declareRunParameters(Teuchos::ParameterList& valid, int dim)
   addNumber(gauges, "Bottom", 0.0, -inf, inf, "Floor height; levels are measured from it (m)");
   addNumber(gauges, "Top", 1.0, -inf, inf, "Top of the measured line (m)");
 
+  auto& run = addSublist(valid, "Run", "What the run may use, checked before anything is built");
+  addNumber(run, "Memory Limit", 0.0, 0.0, inf,
+            "GiB per MPI rank the run may use; a deck whose estimate (particles by kind from the scene, bytes per "
+            "particle of the scheme, start-up footprint: `nami DECK --dry-run` prints it) exceeds it is refused. "
+            "0 = what the node has: MemAvailable shared by the ranks on the node");
+
   auto& output = addSublist(valid, "Output", "Where and how often results are written");
   addString(output, "Directory", "nami_output", "Folder for snapshots, series, checkpoints and the run log");
   addNumber(output, "Snapshot Interval", 0.05, 0.0, inf,

@@ -1,11 +1,14 @@
 #include "simulation/RunSummary.hpp"
 
+#include <cerrno>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
+#include <system_error>
 
 namespace nami {
 
@@ -82,9 +85,16 @@ void RunSummary::write(const std::string& path) const
 {
   const std::string tmp = path + ".tmp";
   {
+    errno = 0;
     std::ofstream out(tmp);
     out << json();
-    if (!out) throw std::runtime_error("cannot write the run summary '" + tmp + "'");
+    out.close();
+    if (!out) {
+      const std::string reason = errno ? std::strerror(errno) : "the stream failed";
+      std::error_code ignored;
+      std::filesystem::remove(tmp, ignored);
+      throw std::runtime_error("cannot write the run summary '" + tmp + "': " + reason);
+    }
   }
   std::error_code ec;
   std::filesystem::rename(tmp, path, ec);

@@ -23,10 +23,12 @@
 #include "scene/SceneParameters.hpp"
 #include "schemes/SchemeParameters.hpp"
 #include "simulation/BlowUpCheck.hpp"
+#include "simulation/OutputDirectory.hpp"
 #include "simulation/ParticleStatistics.hpp"
-#include "simulation/PeriodicScene.hpp"
 #include "simulation/ProbeRecorder.hpp"
+#include "simulation/RestartProvenance.hpp"
 #include "simulation/RunDiagnostics.hpp"
+#include "simulation/RunPreflight.hpp"
 #include "simulation/RunSummary.hpp"
 #include "simulation/StabilityGuard.hpp"
 #include "simulation/TimeStepControl.hpp"
@@ -39,15 +41,6 @@ using Clock = std::chrono::steady_clock;
 double secondsSince(Clock::time_point t0)
 {
   return std::chrono::duration<double>(Clock::now() - t0).count();
-}
-
-template <int Dim>
-void requireOrderedCorners(const DomainSettings<Dim>& s)
-{
-  for (int a = 0; a < Dim; ++a)
-    if (!(s.upper[a] > s.lower[a]))
-      throw InputError("Nami/Domain: 'Upper Corner' must exceed 'Lower Corner' on every axis; axis " +
-                       std::to_string(a) + " has " + std::to_string(s.lower[a]) + " and " + std::to_string(s.upper[a]));
 }
 
 template <int Dim>
@@ -79,29 +72,24 @@ Simulation<Dim>::Simulation(const Teuchos::RCP<const Teuchos::Comm<int>>& comm, 
 {
   const auto t0 = Clock::now();
   startupPeakBytes_ = static_cast<double>(peakResidentBytes());
-  const auto settings = domainSettingsFromParameters<Dim>(input_, kernel_.support());
-  requireOrderedCorners(settings);
+  const Preflight<Dim> checked = preflight<Dim>(*comm, input_, kernel_);
+  requireMemoryFits(checked.memory, checked.budget);
+  const auto& settings = checked.domain;
+  const bool closedBox = checked.closedBox;
   const auto& sceneList = input_.sublist("Scene");
-  const auto periodicAxes = input_.sublist("Domain").get<std::string>("Periodic Axes");
-  requirePeriodicAxesFit(settings, periodicAxes);
-  requireSceneFitsPeriodicAxes(settings, sceneList, periodicAxes);
-  requireInitialFlowFits(sceneList);
-  // A fluid filling a periodic box has no free surface: no particle may be
-  // taken for one by the density threshold, and the pressure level is its mean.
-  const bool closedBox = sceneFillsPeriodicBox(settings, sceneList);
   const auto& schemeList = input_.sublist("Scheme");
-  if (closedBox && schemeName(schemeList) != "None" && schemeList.get<bool>("Clamp Negative Pressure"))
-    throw InputError(
-        "parameter 'Nami/Scheme/Clamp Negative Pressure' = true: the Block fills a periodic box, whose "
-        "pressure has zero mean (doc/theory.md), so clamping would cut off its negative half; accepted: "
-        "false");
   CheckpointState state;
   if (restartFile.empty()) {
-    requireExtraParticlesInside<Dim>(input_.sublist("Scene"), settings.lower, settings.upper);
-    particles_ = buildScene<Dim>(comm, input_.sublist("Scene"), kernel_);
-    latticeEnd_ = particles_->numGlobal() - extraParticleCount<Dim>(input_.sublist("Scene"));
+    particles_ = buildScene<Dim>(comm, sceneList, kernel_);
+    latticeEnd_ = checked.scene.latticeEnd;
   } else {
-    particles_ = readCheckpoint<Dim>(restartFile, comm, state);
+    try {
+      particles_ = readCheckpoint<Dim>(restartFile, comm, state);
+    } catch (const std::runtime_error& e) {
+      throw InputError("--restart: " + std::string(e.what()) +
+                       "; accepted: a checkpoint.h5 written by a run of this deck (Output/Checkpoint Interval)");
+    }
+    requireSameProvenance(state.provenance, restartProvenance(input_, kernel_), restartFile);
     restarted_ = true;
     time_ = state.time;
     step_ = state.step;
@@ -166,8 +154,7 @@ Simulation<Dim>::Simulation(const Teuchos::RCP<const Teuchos::Comm<int>>& comm, 
                                                    referenceHeight_);
     // Only now, with the whole input valid and the scene built, is anything written.
     outputDirectory_ = output.get<std::string>("Directory");
-    if (comm->getRank() == 0) std::filesystem::create_directories(outputDirectory_);
-    comm->barrier();
+    createOutputDirectory(*comm, outputDirectory_);
     probes_->open(outputDirectory_, comm, restarted_ ? time_ : -1.0);
     diagnostics_ = std::make_unique<RunDiagnostics>(outputDirectory_, probesList.get<double>("Sample Interval"), rho0,
                                                     comm, restarted_ ? time_ : -1.0);
@@ -260,6 +247,7 @@ void Simulation<Dim>::writeCheckpoint()
   state.scalars["reference height"] = referenceHeight_;
   state.scalars["reference velocity"] = referenceVelocity_;
   state.scalars["next snapshot"] = nextSnapshot_;
+  state.provenance = restartProvenance(input_, kernel_);
   nami::writeCheckpoint(outputDirectory_ + "/" + checkpointFile, *particles_, state);
   // A restart begins with a fresh neighbour list; so does the run itself, so
   // that both continue with the same lists and the same bits.

@@ -41,8 +41,12 @@ struct RunTotals {
 template <int Dim>
 class Simulation {
  public:
-  /// Builds the scene, or restores it from a checkpoint written by an earlier
-  /// run of the same deck (any rank count). Collective.
+  /// Checks the input (preflight, the memory estimate), then builds the
+  /// scene, or restores it from a checkpoint written by an earlier run of the
+  /// same deck (any rank count). Collective; throws the same InputError on
+  /// every rank for bad input, an unusable output directory, a run that
+  /// would not fit in memory, and a checkpoint that cannot be read or was
+  /// written by another deck.
   Simulation(const Teuchos::RCP<const Teuchos::Comm<int>>& comm, const Teuchos::ParameterList& input,
              const std::string& restartFile = "");
   ~Simulation();

@@ -3,6 +3,8 @@
 #include <stdexcept>
 #include <utility>
 
+#include "io/AbandonedFiles.hpp"
+
 namespace nami::detail {
 
 Hdf5Quiet::Hdf5Quiet()
@@ -88,17 +90,19 @@ H5Handle openParallelFile(const std::string& path, MPI_Comm comm)
                   "cannot open HDF5 file \"" + path + "\"");
 }
 
-bool onAllRanks(bool ok, MPI_Comm comm)
-{
-  int local = ok ? 1 : 0, all = 0;
-  MPI_Allreduce(&local, &all, 1, MPI_INT, MPI_MIN, comm);
-  return all == 1;
-}
-
 void flushAndClose(H5Handle& file, const std::string& path)
 {
   if (H5Fflush(file.get(), H5F_SCOPE_GLOBAL) < 0) hdf5Failure("cannot flush \"" + path + "\"");
   file.close("cannot close \"" + path + "\"");
+}
+
+namespace {
+int abandoned = 0;
+}  // namespace
+
+void countAbandonedFile()
+{
+  ++abandoned;
 }
 
 RowBlock stackRows(long long localRows, MPI_Comm comm)
@@ -247,6 +251,26 @@ long long readIntegerAttribute(hid_t object, const std::string& name)
   return value;
 }
 
+void writeText(hid_t where, const std::string& name, const std::string& text, MPI_Comm comm)
+{
+  int rank = 0;
+  MPI_Comm_rank(comm, &rank);
+  long long length = static_cast<long long>(text.size());
+  MPI_Bcast(&length, 1, MPI_LONG_LONG, 0, comm);
+  const hsize_t total = static_cast<hsize_t>(length);
+  const RowBlock block{0, rank == 0 ? total : 0, total};
+  writeRows(where, name, H5T_STD_U8LE, H5T_NATIVE_UCHAR, text.data(), block, 0);
+}
+
+std::string readText(hid_t where, const std::string& name)
+{
+  const std::vector<hsize_t> shape = datasetShape(where, name);
+  if (shape.size() != 1) throw std::runtime_error("dataset " + name + " is not one-dimensional");
+  std::string text(shape[0], '\0');
+  readRows(where, name, H5T_NATIVE_UCHAR, text.data(), RowBlock{0, shape[0], shape[0]}, 0);
+  return text;
+}
+
 std::vector<std::string> attributeNames(hid_t object)
 {
   std::vector<std::string> names;
@@ -264,3 +288,12 @@ std::vector<std::string> linkNames(hid_t group)
 }
 
 }  // namespace nami::detail
+
+namespace nami {
+
+int abandonedHdf5Files()
+{
+  return detail::abandoned;
+}
+
+}  // namespace nami

@@ -44,6 +44,11 @@ class H5Handle {
   hid_t get() const { return id_; }
   /// Closes now and reports a failure, which the destructor cannot.
   void close(const std::string& what);
+  /// Lets go of the identifier without closing it. For a file whose write
+  /// failed (a full disk): its close would fail too and leave it half
+  /// closed, and HDF5's own clean-up at exit crashes on such a file; left
+  /// open, the clean-up closes it once and the run ends with its error.
+  void abandon() { id_ = -1; }
 
  private:
   hid_t id_ = -1;
@@ -53,12 +58,29 @@ class H5Handle {
 /// Collective over comm. Creation truncates an existing file.
 H5Handle createParallelFile(const std::string& path, MPI_Comm comm);
 H5Handle openParallelFile(const std::string& path, MPI_Comm comm);
-/// Whether `ok` holds on every rank of comm (collective): a failure on one
-/// rank becomes a failure on all, so that no rank publishes a partial file.
-bool onAllRanks(bool ok, MPI_Comm comm);
 
 /// Flushes to storage (MPI_File_sync) and closes: what a rename may publish.
 void flushAndClose(H5Handle& file, const std::string& path);
+
+/// Counts a file for abandonedHdf5Files().
+void countAbandonedFile();
+
+/// Collective: creates `path`, runs write(file id), then flushes and closes
+/// it. When writing fails (a full disk), the file is abandoned (see
+/// H5Handle::abandon and io/AbandonedFiles.hpp) and the exception goes on.
+template <class Write>
+void writeParallelFile(const std::string& path, MPI_Comm comm, Write write)
+{
+  H5Handle file = createParallelFile(path, comm);
+  try {
+    write(file.get());
+    flushAndClose(file, path);
+  } catch (...) {
+    file.abandon();
+    countAbandonedFile();
+    throw;
+  }
+}
 
 /// This rank's rows [offset, offset + count) of `total` rows.
 struct RowBlock {
@@ -86,6 +108,11 @@ void writeAttribute(hid_t object, const std::string& name, long long value);
 double readDoubleAttribute(hid_t object, const std::string& name);
 long long readIntegerAttribute(hid_t object, const std::string& name);
 std::vector<std::string> attributeNames(hid_t object);
+
+/// A text of any length as a 1-D byte dataset: written from rank 0's copy
+/// (collective; the others pass the same text or any), read whole by every rank.
+void writeText(hid_t where, const std::string& name, const std::string& text, MPI_Comm comm);
+std::string readText(hid_t where, const std::string& name);
 /// Names of the links in a group, in name order.
 std::vector<std::string> linkNames(hid_t group);
 

@@ -1,0 +1,61 @@
+#pragma once
+// What a validated "Scene" sublist will build, before any particle exists:
+// its lattice boxes in ID order (the lattice, then one single-cell box per
+// extra particle) and its solids. From it the driver counts particles by kind
+// (the memory estimate) and checks probes against the walls; buildScene turns
+// it into particles.
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <Teuchos_ParameterList.hpp>
+
+#include "core/Kernel.hpp"
+#include "scene/Drop.hpp"
+#include "scene/ExtraParticles.hpp"
+#include "scene/LatticeBox.hpp"
+
+namespace nami {
+
+template <int Dim>
+struct AxisBox {
+  Point<Dim> lower{};
+  Point<Dim> upper{};
+};
+
+/// Particles of a layout by kind; extra particles count as fluid.
+struct ParticleCounts {
+  GlobalId fluid = 0;
+  GlobalId wall = 0;
+  GlobalId dummy = 0;
+  GlobalId total() const { return fluid + wall + dummy; }
+};
+
+template <int Dim>
+struct SceneLayout {
+  std::vector<LatticeBox<Dim>> boxes;
+  GlobalId latticeEnd = 0;  ///< IDs below are the lattice, the rest the extra particles
+  std::vector<ExtraParticle<Dim>> extras;
+  DropSettings<Dim> drop;  ///< Type = Drop only
+  double spacing = 0.0;
+  /// Type = Tank: the inner box (fluid side) and the wall thickness around it.
+  std::optional<AxisBox<Dim>> tankInner;
+  double wallThickness = 0.0;
+  /// The obstacle as its particles fill it (the extent rounded to whole spacings).
+  std::optional<AxisBox<Dim>> obstacle;
+
+  ParticleCounts counts() const;
+  /// The solid a point lies in by more than `margin`, as a phrase naming its
+  /// parameter ("the wall of the tank 'Nami/Scene/Tank'"); empty when none.
+  /// Above the rim of a tank is outside its wall.
+  std::string solidContaining(const Point<Dim>& p, double margin) const;
+};
+
+/// Throws InputError naming the parameters of a box thinner than one spacing,
+/// a water column outside its tank or overlapping the obstacle, an extra
+/// particle inside a lattice particle's cell, and Initial Pressure = Exact
+/// without a Drop.
+template <int Dim>
+SceneLayout<Dim> sceneLayout(const Teuchos::ParameterList& sceneList, const Kernel<Dim>& kernel);
+
+}  // namespace nami
