@@ -34,8 +34,8 @@ int JobFailure::end(int status, const std::string& message, bool mustAbort, doub
     std::this_thread::sleep_for(std::chrono::milliseconds(10));
   }
   if (!everyone) {
-    std::cerr << "nami: rank " << rank << ": " << message << "\n(the other ranks did not fail with it: aborting)"
-              << std::endl;
+    std::cerr << "nami: rank " << rank << ": " << message
+              << "\n(not every rank reached this failure: MPI_Abort ends the job)" << std::endl;
     MPI_Abort(MPI_COMM_WORLD, status);
   }
   // Every rank failed: rank 0 prints each distinct message once.

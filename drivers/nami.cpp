@@ -68,6 +68,10 @@ Arguments parse(int argc, char* argv[])
       throw nami::InputError("more than one input file given ('" + args.input + "', '" + a + "')\n" + usage);
     }
   }
+  if (args.dryRun && !args.restart.empty())
+    throw nami::InputError(
+        "--dry-run checks a fresh run of the deck and reads no checkpoint; accepted: --dry-run or "
+        "--restart, not both");
   if (args.input.empty() && args.printDefaults == 0)
     throw nami::InputError(std::string("no input file given\n") + usage);
   return args;

@@ -1,24 +1,44 @@
 #include "core/AgreedError.hpp"
 
+#include <chrono>
+#include <thread>
 #include <vector>
 
-#include <Teuchos_CommHelpers.hpp>
+#include "core/RawMpi.hpp"
 
 namespace nami {
 
-std::string agreedError(const Teuchos::Comm<int>& comm, const std::string& localError)
+namespace {
+constexpr std::chrono::seconds patience{5};  // how long a failed rank waits for the others
+}  // namespace
+
+std::string agreedError(MPI_Comm comm, const std::string& localError)
 {
-  const int size = comm.getSize();
-  const int mine = localError.empty() ? size : comm.getRank();
-  int first = size;
-  Teuchos::reduceAll(comm, Teuchos::REDUCE_MIN, mine, Teuchos::outArg(first));
+  int rank = 0, size = 1;
+  MPI_Comm_rank(comm, &rank);
+  MPI_Comm_size(comm, &size);
+  const bool failed = !localError.empty();
+  int mine = failed ? rank : size, first = size;
+  MPI_Request request;
+  MPI_Iallreduce(&mine, &first, 1, MPI_INT, MPI_MIN, comm, &request);
+  const auto deadline = std::chrono::steady_clock::now() + patience;
+  int done = 0;
+  while (MPI_Test(&request, &done, MPI_STATUS_IGNORE) == MPI_SUCCESS && !done) {
+    if (failed && std::chrono::steady_clock::now() > deadline) return localError;  // the others are stuck
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  }
   if (first == size) return "";
   int length = static_cast<int>(localError.size());
-  Teuchos::broadcast(comm, first, Teuchos::outArg(length));
+  MPI_Bcast(&length, 1, MPI_INT, first, comm);
   std::vector<char> text(localError.begin(), localError.end());
   text.resize(length);
-  if (length > 0) Teuchos::broadcast(comm, first, length, text.data());
+  if (length > 0) MPI_Bcast(text.data(), length, MPI_CHAR, first, comm);
   return std::string(text.begin(), text.end());
+}
+
+std::string agreedError(const Teuchos::Comm<int>& comm, const std::string& localError)
+{
+  return agreedError(rawMpiComm(comm), localError);
 }
 
 }  // namespace nami

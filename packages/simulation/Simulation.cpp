@@ -8,10 +8,12 @@
 #include <limits>
 #include <ostream>
 #include <sstream>
+#include <system_error>
 
 #include <Teuchos_CommHelpers.hpp>
 #include <Teuchos_TimeMonitor.hpp>
 
+#include "core/AgreedError.hpp"
 #include "core/KernelParameters.hpp"
 #include "core/PeakMemory.hpp"
 #include "input/InputValidation.hpp"
@@ -83,6 +85,11 @@ Simulation<Dim>::Simulation(const Teuchos::RCP<const Teuchos::Comm<int>>& comm, 
     particles_ = buildScene<Dim>(comm, sceneList, kernel_);
     latticeEnd_ = checked.scene.latticeEnd;
   } else {
+    std::error_code ec;
+    if (std::filesystem::is_directory(restartFile, ec) || !std::filesystem::exists(restartFile, ec))
+      throw InputError("--restart '" + restartFile +
+                       "': " + (std::filesystem::is_directory(restartFile, ec) ? "is a directory" : "no such file") +
+                       "; accepted: a checkpoint.h5 written by a run of this deck (Output/Checkpoint Interval)");
     try {
       particles_ = readCheckpoint<Dim>(restartFile, comm, state);
     } catch (const std::runtime_error& e) {
@@ -465,8 +472,10 @@ template <int Dim>
 void Simulation<Dim>::reportSummary(const RunSummary& summary, std::ostream* log)
 {
   const auto& comm = *particles_->comm();
+  const std::string error =
+      rootActionError(comm, comm.getRank() == 0, [&] { summary.write(outputDirectory_ + "/summary.json"); });
+  if (!error.empty()) throw std::runtime_error(error);
   if (comm.getRank() == 0) {
-    summary.write(outputDirectory_ + "/summary.json");
     if (log) {
       const auto get = [&](const std::string& key) {
         for (const auto& [k, v] : summary.entries())

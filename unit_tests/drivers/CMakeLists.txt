@@ -3,10 +3,24 @@ set(expect ${CMAKE_CURRENT_SOURCE_DIR}/expect_input_error.sh)
 set(decks ${CMAKE_CURRENT_SOURCE_DIR}/bad_inputs)
 set(scratch ${CMAKE_CURRENT_BINARY_DIR}/scratch)
 
+string(REPLACE ";" " " mpiexec_flags "${NAMI_MPIEXEC_FLAGS}")
+
 function(nami_add_input_error_test name)
   add_test(NAME driver_input_error_${name}
     COMMAND ${expect} $<TARGET_FILE:nami> ${decks}/${name}.xml ${scratch}/${name} ${ARGN})
   set_tests_properties(driver_input_error_${name} PROPERTIES LABELS "driver")
+endfunction()
+
+# The same at 1, 2 and 3 ranks: every rank finds the error, rank 0 prints it once.
+function(nami_add_parallel_input_error_test name deck)
+  foreach(np 1 2 3)
+    set(test driver_input_error_${name}_np${np})
+    add_test(NAME ${test} COMMAND ${expect} $<TARGET_FILE:nami> ${deck} ${scratch}/${name}_np${np} ${ARGN})
+    set_tests_properties(${test} PROPERTIES LABELS "driver" PROCESSORS ${np})
+    if(np GREATER 1)
+      set_tests_properties(${test} PROPERTIES ENVIRONMENT "NAMI_LAUNCH=${MPIEXEC_EXECUTABLE} -np ${np} ${mpiexec_flags}")
+    endif()
+  endforeach()
 endfunction()
 
 nami_add_input_error_test(unknown_name "unknown parameter 'Nami/Scene/Partcle Spacing'" "Particle Spacing")
@@ -19,7 +33,6 @@ nami_add_input_error_test(inverted_domain "Nami/Domain" "Upper Corner" "Lower Co
 nami_add_input_error_test(malformed_xml "malformed_xml.xml")
 
 # The documented defaults are themselves a valid input that runs.
-string(REPLACE ";" " " mpiexec_flags "${NAMI_MPIEXEC_FLAGS}")
 foreach(dim 2 3)
   add_test(NAME driver_print_defaults_runs_${dim}d
     COMMAND bash -c "set -eo pipefail; '$<TARGET_FILE:nami>' --print-defaults ${dim} > defaults_${dim}d.xml; \
@@ -87,4 +100,55 @@ foreach(scheme EISPH ISPH)
             ${PROJECT_SOURCE_DIR}/verification/cases/taylor_green/deck.xml ${scratch}/taylor_green_${scheme}
             ${scheme} ${tolerance} ${MPIEXEC_EXECUTABLE} ${NAMI_MPIEXEC_FLAGS})
   set_tests_properties(driver_taylor_green_ranks_${scheme} PROPERTIES LABELS "driver" PROCESSORS 3 TIMEOUT 600)
+endforeach()
+
+# Probes, obstacles and the deck itself: refused before anything runs
+# (without these checks, sensors and gauges recorded zeros and the column
+# overlapping the obstacle blew up at its first step).
+nami_add_parallel_input_error_test(sensor_outside_domain ${decks}/sensor_outside_domain.xml
+  "'Nami/Probes/Pressure Sensors/Positions'" "sensor 1 \\('s1'\\) at \\{1.2, 0.1\\}" "outside the Domain"
+  "accepted: points inside 'Nami/Domain'")
+nami_add_parallel_input_error_test(sensor_inside_wall ${decks}/sensor_inside_wall.xml
+  "'Nami/Probes/Pressure Sensors/Positions'" "sensor 1 \\('s1'\\)" "inside the wall of the tank 'Nami/Scene/Tank'"
+  "accepted: .*at most half a Particle Spacing into a wall")
+nami_add_parallel_input_error_test(sensor_normal_into_wall ${decks}/sensor_normal_into_wall.xml
+  "'Nami/Probes/Pressure Sensors/Normals'" "sensor 1 \\('s1'\\) reads the fluid at \\{1.025, 0.2\\}"
+  "inside the wall" "accepted: normals pointing into the fluid")
+nami_add_parallel_input_error_test(sensor_inside_obstacle ${decks}/sensor_inside_obstacle.xml
+  "'Nami/Probes/Pressure Sensors/Positions'" "sensor 1 \\('s1'\\)" "inside the obstacle 'Nami/Scene/Obstacle'"
+  "accepted:")
+nami_add_parallel_input_error_test(gauge_outside_domain ${decks}/gauge_outside_domain.xml
+  "'Nami/Probes/Water Level Gauges/Positions'" "gauge 1 \\('g1'\\) at \\{1.3\\}" "outside the Domain"
+  "accepted: horizontal positions inside 'Nami/Domain'")
+nami_add_parallel_input_error_test(gauge_in_wall ${decks}/gauge_in_wall.xml
+  "'Nami/Probes/Water Level Gauges/Positions'" "gauge 1 \\('g1'\\)" "outside the inner box of the tank"
+  "accepted: positions over the tank's floor")
+nami_add_parallel_input_error_test(gauge_inside_obstacle ${decks}/gauge_inside_obstacle.xml
+  "'Nami/Probes/Water Level Gauges/Positions'" "gauge 1 \\('g1'\\)" "inside the obstacle 'Nami/Scene/Obstacle'"
+  "accepted: lines that reach the fluid")
+nami_add_parallel_input_error_test(column_overlaps_obstacle ${decks}/column_overlaps_obstacle.xml
+  "'Nami/Scene/Water Column' \\{0, 0\\} - \\{0.5, 0.5\\} overlaps 'Nami/Scene/Obstacle'"
+  "accepted: a water column clear of the obstacle")
+nami_add_parallel_input_error_test(root_not_nami ${decks}/root_not_nami.xml
+  "the root ParameterList is named 'Nami Deck'" "accepted: 'Nami'")
+nami_add_parallel_input_error_test(deck_is_directory ${decks}
+  "input file '.*bad_inputs': is a directory" "accepted: an XML file")
+
+# Faults on several ranks (fault_cases.py): every failure ends the whole job
+# promptly, its message printed once, with what was written left usable.
+# The heavier cases run at 2 ranks only.
+foreach(case output_under_file csv_full_at_start snapshot_full checkpoint_full memory_too_large
+             restart_other_deck one_rank_fails output_uncreatable csv_full_mid_run memory_limit dry_run
+             dry_run_too_large memory_estimate_tracks_run restart_other_spacing restart_unreadable)
+  set(ranks 2)
+  if(case MATCHES "^(output_under_file|csv_full_at_start|snapshot_full|checkpoint_full|memory_too_large|restart_other_deck|one_rank_fails)$")
+    list(APPEND ranks 3)
+  endif()
+  foreach(np IN LISTS ranks)
+    add_test(NAME driver_fault_${case}_np${np}
+      COMMAND ${NAMI_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/fault_cases.py ${case} ${np} $<TARGET_FILE:nami>
+              ${PROJECT_SOURCE_DIR}/inputs/dam_break_2d.xml ${scratch}/fault_${case}_np${np}
+              ${MPIEXEC_EXECUTABLE} ${NAMI_MPIEXEC_FLAGS})
+    set_tests_properties(driver_fault_${case}_np${np} PROPERTIES LABELS "driver" PROCESSORS ${np} TIMEOUT 600)
+  endforeach()
 endforeach()

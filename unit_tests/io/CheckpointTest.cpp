@@ -1,8 +1,9 @@
 // Checkpoint and restart: a set written by all ranks reads back on every rank
 // count from 1 to the writers' (sub-communicators), each ID once with
-// bitwise-identical values and the same state; the write goes through a .tmp
-// file, so a failed write leaves the previous checkpoint as it was; missing,
-// damaged and wrong-dimension files are reported with their path.
+// bitwise-identical values and the same state (provenance texts included);
+// the write goes through a .tmp file, so a failed write leaves the previous
+// checkpoint as it was; missing, damaged and wrong-dimension files are
+// reported with their path.
 #include <filesystem>
 #include <fstream>
 #include <functional>
@@ -38,6 +39,10 @@ CheckpointState sampleState()
   state.time = 1.0 / 3.0;
   state.step = 1234567;
   state.scalars = {{"dt", 1e-4 / 3.0}, {"kinetic energy", 0.1}, {"nextOutput", 0.35}};
+  // Texts of any length: one line, several, and one past HDF5's 64 KiB limit for attributes.
+  std::string scene;
+  for (int k = 0; scene.size() < 100000; ++k) scene += "Nami/Scene/Line " + std::to_string(k) + " = {0.1,0.2}\n";
+  state.provenance = {{"kernel", "Wendland C2"}, {"scene", scene}, {"empty", ""}};
   return state;
 }
 
@@ -105,6 +110,7 @@ void checkState(const CheckpointState& got, const CheckpointState& want, Teuchos
     const auto it = got.scalars.find(name);
     TEST_ASSERT(it != got.scalars.end() && testing::sameBits(it->second, value));
   }
+  TEST_ASSERT(got.provenance == want.provenance);
 }
 
 template <int Dim>

@@ -1,6 +1,10 @@
 // A probe series samples at its fixed rate from irregular time steps, writes
 // numbers that read back to the same doubles, and a series resumed at a
-// restart time continues into exactly the file an uninterrupted run writes.
+// restart time continues into exactly the file an uninterrupted run writes;
+// a write that fails (a full disk) fails on every rank and leaves whole rows.
+#include <sys/resource.h>
+
+#include <csignal>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
@@ -8,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include <Teuchos_CommHelpers.hpp>
 #include <Teuchos_DefaultComm.hpp>
 #include <Teuchos_UnitTestHarness.hpp>
 
@@ -157,4 +162,57 @@ TEUCHOS_UNIT_TEST(ProbeSeries, ResumeRejectsOtherColumns)
     ProbeSeries series(path, columns, interval, comm);
   }
   TEST_THROW(ProbeSeries::resume(path, {"other[Pa]"}, interval, 1.0, comm), std::runtime_error);
+}
+
+// A full disk: rank 0, the writer, may grow files to `limit` bytes only; a
+// write past it fails with EFBIG (SIGXFSZ ignored), as one on a full disk
+// fails with ENOSPC. The row that does not fit fails on every rank, naming
+// the file and the reason, and the file keeps the rows before it, whole.
+TEUCHOS_UNIT_TEST(ProbeSeries, FailedWriteFailsEveryRankAndKeepsWholeRows)
+{
+  auto comm = Teuchos::DefaultComm<int>::getComm();
+  const std::string path = fileName(*comm, "full");
+  ProbeSeries series(path, columns, interval, comm);
+  constexpr rlim_t limit = 600;  // the header and about ten of the 21 rows
+  const bool writer = comm->getRank() == 0;
+  rlimit saved{};
+  void (*savedHandler)(int) = SIG_DFL;
+  if (writer) {
+    savedHandler = std::signal(SIGXFSZ, SIG_IGN);
+    getrlimit(RLIMIT_FSIZE, &saved);
+    const rlimit small{limit, saved.rlim_max};
+    setrlimit(RLIMIT_FSIZE, &small);
+  }
+  std::string message;
+  int recorded = 0;
+  for (double t : stepTimes()) {
+    if (!series.due(t)) continue;
+    try {
+      series.record(t, valuesAt(t));
+      ++recorded;
+    } catch (const std::runtime_error& e) {
+      message = e.what();
+      break;
+    }
+  }
+  if (writer) {
+    setrlimit(RLIMIT_FSIZE, &saved);
+    std::signal(SIGXFSZ, savedHandler);
+  }
+  out << "after " << recorded << " rows: " << message << "\n";
+  TEST_ASSERT(message.find("\"" + path + "\"") != std::string::npos);
+  TEST_ASSERT(message.find("File too large") != std::string::npos);
+  int fewest = 0, most = 0;
+  Teuchos::reduceAll(*comm, Teuchos::REDUCE_MIN, recorded, Teuchos::outArg(fewest));
+  Teuchos::reduceAll(*comm, Teuchos::REDUCE_MAX, recorded, Teuchos::outArg(most));
+  TEST_EQUALITY(fewest, most);
+  TEST_ASSERT(recorded > 0);
+  if (writer) {
+    const std::string text = contents(path);
+    TEST_ASSERT(text.size() <= limit);
+    TEST_ASSERT(!text.empty() && text.back() == '\n');
+    const auto kept = rows(path);
+    TEST_EQUALITY(static_cast<int>(kept.size()), recorded);
+    for (const auto& row : kept) TEST_EQUALITY(row.size(), columns.size() + 1);
+  }
 }

@@ -3,6 +3,7 @@
 #include <stdexcept>
 #include <utility>
 
+#include "core/AgreedError.hpp"
 #include "io/AbandonedFiles.hpp"
 
 namespace nami::detail {
@@ -28,12 +29,24 @@ herr_t keepInnermost(unsigned depth, const H5E_error2_t* error, void* reason)
 }
 }  // namespace
 
-void hdf5Failure(const std::string& what)
+std::string hdf5Reason(const std::string& what)
 {
   std::string reason;
   H5Ewalk2(H5E_DEFAULT, H5E_WALK_UPWARD, keepInnermost, &reason);
   H5Eclear2(H5E_DEFAULT);
-  throw std::runtime_error(reason.empty() ? what : what + ": " + reason);
+  return reason.empty() ? what : what + ": " + reason;
+}
+
+void hdf5Failure(const std::string& what)
+{
+  throw std::runtime_error(hdf5Reason(what));
+}
+
+void agreeOrThrow(bool ok, const std::string& what, MPI_Comm comm)
+{
+  const std::string reason = ok ? std::string() : hdf5Reason(what);
+  const std::string error = comm == MPI_COMM_NULL ? reason : agreedError(comm, reason);
+  if (!error.empty()) throw std::runtime_error(error);
 }
 
 H5Handle::H5Handle(hid_t id, Closer closer, const std::string& what) : id_(id), closer_(closer)
@@ -90,9 +103,9 @@ H5Handle openParallelFile(const std::string& path, MPI_Comm comm)
                   "cannot open HDF5 file \"" + path + "\"");
 }
 
-void flushAndClose(H5Handle& file, const std::string& path)
+void flushAndClose(H5Handle& file, const std::string& path, MPI_Comm comm)
 {
-  if (H5Fflush(file.get(), H5F_SCOPE_GLOBAL) < 0) hdf5Failure("cannot flush \"" + path + "\"");
+  agreeOrThrow(H5Fflush(file.get(), H5F_SCOPE_GLOBAL) >= 0, "cannot flush \"" + path + "\"", comm);
   file.close("cannot close \"" + path + "\"");
 }
 
@@ -113,7 +126,7 @@ RowBlock stackRows(long long localRows, MPI_Comm comm)
   MPI_Comm_rank(comm, &rank);
   if (rank == 0) offset = 0;  // MPI_Exscan leaves rank 0's result undefined
   MPI_Allreduce(&localRows, &total, 1, MPI_LONG_LONG, MPI_SUM, comm);
-  return {static_cast<hsize_t>(offset), static_cast<hsize_t>(localRows), static_cast<hsize_t>(total)};
+  return {static_cast<hsize_t>(offset), static_cast<hsize_t>(localRows), static_cast<hsize_t>(total), comm};
 }
 
 RowBlock shareRows(hsize_t total, MPI_Comm comm)
@@ -122,7 +135,7 @@ RowBlock shareRows(hsize_t total, MPI_Comm comm)
   MPI_Comm_rank(comm, &rank);
   MPI_Comm_size(comm, &size);
   const hsize_t begin = total * rank / size, end = total * (rank + 1) / size;
-  return {begin, end - begin, total};
+  return {begin, end - begin, total, comm};
 }
 
 namespace {
@@ -151,7 +164,7 @@ void transferRows(hid_t dataset, const std::string& name, hid_t memType, Directi
   const herr_t status =
       read ? H5Dread(dataset, memType, memSpace.get(), fileSpace.get(), transfer.get(), block.count ? out : &dummy)
            : H5Dwrite(dataset, memType, memSpace.get(), fileSpace.get(), transfer.get(), block.count ? in : &dummy);
-  if (status < 0) hdf5Failure((read ? "cannot read dataset " : "cannot write dataset ") + name);
+  agreeOrThrow(status >= 0, (read ? "cannot read dataset " : "cannot write dataset ") + name, block.comm);
 }
 }  // namespace
 
@@ -165,14 +178,15 @@ void writeRows(hid_t where, const std::string& name, hid_t fileType, hid_t memTy
   if (H5Pset_fill_time(create.get(), H5D_FILL_TIME_NEVER) < 0) hdf5Failure("H5Pset_fill_time");
   H5Handle dataset(H5Dcreate2(where, name.c_str(), fileType, space.get(), H5P_DEFAULT, create.get(), H5P_DEFAULT),
                    H5Dclose, "cannot create dataset " + name);
-  transferRows(dataset.get(), name, memType, Direction::Write, data, nullptr, block, columns);
+  // An empty dataset has no storage to write to (HDF5 refuses the transfer).
+  if (block.total > 0) transferRows(dataset.get(), name, memType, Direction::Write, data, nullptr, block, columns);
   dataset.close("cannot close dataset " + name);
 }
 
 void readRows(hid_t where, const std::string& name, hid_t memType, void* data, const RowBlock& block, hsize_t columns)
 {
   H5Handle dataset(H5Dopen2(where, name.c_str(), H5P_DEFAULT), H5Dclose, "no dataset " + name);
-  transferRows(dataset.get(), name, memType, Direction::Read, nullptr, data, block, columns);
+  if (block.total > 0) transferRows(dataset.get(), name, memType, Direction::Read, nullptr, data, block, columns);
 }
 
 std::vector<hsize_t> datasetShape(hid_t where, const std::string& name)
@@ -258,7 +272,7 @@ void writeText(hid_t where, const std::string& name, const std::string& text, MP
   long long length = static_cast<long long>(text.size());
   MPI_Bcast(&length, 1, MPI_LONG_LONG, 0, comm);
   const hsize_t total = static_cast<hsize_t>(length);
-  const RowBlock block{0, rank == 0 ? total : 0, total};
+  const RowBlock block{0, rank == 0 ? total : 0, total, comm};
   writeRows(where, name, H5T_STD_U8LE, H5T_NATIVE_UCHAR, text.data(), block, 0);
 }
 

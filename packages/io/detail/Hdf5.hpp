@@ -28,6 +28,13 @@ class Hdf5Quiet {
 /// std::runtime_error("<what>: <HDF5's innermost reason>").
 [[noreturn]] void hdf5Failure(const std::string& what);
 
+/// Collective over comm (none when MPI_COMM_NULL): throws on every rank when
+/// `ok` is false on any, with HDF5's reason where it failed. A collective
+/// call that failed on some ranks only (a full disk seen by the ranks that
+/// write) must not let the others go on to the next one and wait there
+/// (see core/AgreedError.hpp).
+void agreeOrThrow(bool ok, const std::string& what, MPI_Comm comm);
+
 /// Owns one HDF5 identifier and closes it with the matching H5?close.
 class H5Handle {
  public:
@@ -59,8 +66,9 @@ class H5Handle {
 H5Handle createParallelFile(const std::string& path, MPI_Comm comm);
 H5Handle openParallelFile(const std::string& path, MPI_Comm comm);
 
-/// Flushes to storage (MPI_File_sync) and closes: what a rename may publish.
-void flushAndClose(H5Handle& file, const std::string& path);
+/// Collective: flushes to storage (MPI_File_sync) and closes, what a rename
+/// may publish; a failed flush throws on every rank.
+void flushAndClose(H5Handle& file, const std::string& path, MPI_Comm comm);
 
 /// Counts a file for abandonedHdf5Files().
 void countAbandonedFile();
@@ -74,7 +82,7 @@ void writeParallelFile(const std::string& path, MPI_Comm comm, Write write)
   H5Handle file = createParallelFile(path, comm);
   try {
     write(file.get());
-    flushAndClose(file, path);
+    flushAndClose(file, path, comm);
   } catch (...) {
     file.abandon();
     countAbandonedFile();
@@ -82,11 +90,13 @@ void writeParallelFile(const std::string& path, MPI_Comm comm, Write write)
   }
 }
 
-/// This rank's rows [offset, offset + count) of `total` rows.
+/// This rank's rows [offset, offset + count) of `total` rows, and the ranks
+/// that transfer theirs together (a failure on one is every one's).
 struct RowBlock {
   hsize_t offset = 0;
   hsize_t count = 0;
   hsize_t total = 0;
+  MPI_Comm comm = MPI_COMM_NULL;
 };
 /// Rows of consecutive ranks follow each other in rank order (MPI_Exscan).
 RowBlock stackRows(long long localRows, MPI_Comm comm);
