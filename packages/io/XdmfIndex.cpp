@@ -174,7 +174,8 @@ void XdmfIndex::save() const
     if (!out) {
       const std::string reason = errno ? std::strerror(errno) : "the stream failed";
       std::error_code ignored;
-      std::filesystem::remove(tmp, ignored);
+      if (std::filesystem::is_regular_file(std::filesystem::symlink_status(tmp, ignored)))
+        std::filesystem::remove(tmp, ignored);
       throw std::runtime_error("cannot write XDMF index \"" + tmp + "\": " + reason);
     }
   }

@@ -19,7 +19,6 @@
 #include "input/InputValidation.hpp"
 #include "io/Checkpoint.hpp"
 #include "io/SnapshotWriter.hpp"
-#include "neighbors/DomainParameters.hpp"
 #include "operators/SummationDensity.hpp"
 #include "scene/InitialFlow.hpp"
 #include "scene/SceneParameters.hpp"

@@ -1,7 +1,9 @@
 // Snapshots: two steps written in parallel, read back serially with the plain
 // HDF5 C API (every ID once, every value exactly f(id), z = 0 in 2D, vertex
 // cells, time and step attributes), and the XDMF index parsed as XML; a field the set lacks is
-// refused before anything is written; resumeAfter drops later snapshots.
+// refused before anything is written; resumeAfter drops later snapshots; an
+// index that cannot be written (a full disk) fails on every rank and leaves
+// the index as it was.
 #include <algorithm>
 #include <filesystem>
 #include <set>
@@ -258,4 +260,39 @@ TEUCHOS_UNIT_TEST(Snapshot, RanksWithoutParticlesTakePart)
   const auto ids = readDataset<long long>(file, "id", H5T_NATIVE_LLONG, dims);
   H5Fclose(file);
   TEST_COMPARE_ARRAYS(ids, std::vector<long long>({7, 3}));
+}
+
+TEUCHOS_UNIT_TEST(Snapshot, FailedIndexWriteKeepsTheIndex)
+{
+  auto comm = Teuchos::DefaultComm<int>::getComm();
+  const std::string dir = testing::freshDirectory(*comm, "index_full");
+  auto particles = testing::makeParticles<2>(comm, 6);
+  SnapshotWriter<2> writer(dir, "snap", {fields::pressure});
+  writer.write(*particles, 0.0, 0);
+  // The index's temporary file on a full disk: every write to it fails (ENOSPC).
+  const std::string tmp = writer.indexPath() + ".tmp";
+  if (comm->getRank() == 0) std::filesystem::create_symlink("/dev/full", tmp);
+  comm->barrier();
+  std::string message;
+  try {
+    writer.write(*particles, 0.1, 1);
+  } catch (const std::runtime_error& e) {
+    message = e.what();
+  }
+  out << message << "\n";
+  TEST_ASSERT(message.find("cannot update XDMF index \"" + writer.indexPath() + "\"") != std::string::npos);
+  TEST_ASSERT(message.find("No space left on device") != std::string::npos);
+  TEST_EQUALITY(writer.index().snapshots().size(), 1u);
+  XdmfIndex onDisk(writer.indexPath());
+  onDisk.load();
+  TEST_EQUALITY(onDisk.snapshots().size(), 1u);
+
+  // With room again, the next snapshot is listed after the first.
+  comm->barrier();
+  if (comm->getRank() == 0) std::filesystem::remove(tmp);
+  comm->barrier();
+  writer.write(*particles, 0.2, 2);
+  onDisk.load();
+  TEST_EQUALITY(onDisk.snapshots().size(), 2u);
+  if (onDisk.snapshots().size() == 2) TEST_EQUALITY(onDisk.snapshots()[1].step, 2L);
 }
