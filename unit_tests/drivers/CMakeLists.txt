@@ -18,7 +18,8 @@ function(nami_add_parallel_input_error_test name deck)
     add_test(NAME ${test} COMMAND ${expect} $<TARGET_FILE:nami> ${deck} ${scratch}/${name}_np${np} ${ARGN})
     set_tests_properties(${test} PROPERTIES LABELS "driver" PROCESSORS ${np})
     if(np GREATER 1)
-      set_tests_properties(${test} PROPERTIES ENVIRONMENT "NAMI_LAUNCH=${MPIEXEC_EXECUTABLE} -np ${np} ${mpiexec_flags}")
+      set_tests_properties(${test} PROPERTIES
+        ENVIRONMENT "NAMI_LAUNCH=${MPIEXEC_EXECUTABLE} -np ${np} ${mpiexec_flags}")
     endif()
   endforeach()
 endfunction()
@@ -137,11 +138,12 @@ nami_add_parallel_input_error_test(deck_is_directory ${decks}
 # Faults on several ranks (fault_cases.py): every failure ends the whole job
 # promptly, its message printed once, with what was written left usable.
 # The heavier cases run at 2 ranks only.
-foreach(case output_under_file csv_full_at_start snapshot_full checkpoint_full memory_too_large
-             restart_other_deck one_rank_fails output_uncreatable csv_full_mid_run memory_limit dry_run
-             dry_run_too_large memory_estimate_tracks_run restart_other_spacing restart_unreadable)
+set(cases_at_3_ranks output_under_file csv_full_at_start snapshot_full checkpoint_full memory_too_large
+    restart_other_deck one_rank_fails)
+foreach(case ${cases_at_3_ranks} output_not_writable output_uncreatable csv_full_mid_run memory_limit dry_run
+             dry_run_too_large memory_estimate_tracks_run restart_other_spacing_kernel restart_unreadable)
   set(ranks 2)
-  if(case MATCHES "^(output_under_file|csv_full_at_start|snapshot_full|checkpoint_full|memory_too_large|restart_other_deck|one_rank_fails)$")
+  if(case IN_LIST cases_at_3_ranks)
     list(APPEND ranks 3)
   endif()
   foreach(np IN LISTS ranks)
@@ -149,6 +151,8 @@ foreach(case output_under_file csv_full_at_start snapshot_full checkpoint_full m
       COMMAND ${NAMI_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/fault_cases.py ${case} ${np} $<TARGET_FILE:nami>
               ${PROJECT_SOURCE_DIR}/inputs/dam_break_2d.xml ${scratch}/fault_${case}_np${np}
               ${MPIEXEC_EXECUTABLE} ${NAMI_MPIEXEC_FLAGS})
-    set_tests_properties(driver_fault_${case}_np${np} PROPERTIES LABELS "driver" PROCESSORS ${np} TIMEOUT 600)
+    # 77: a case that cannot be made here (no permission denied to root) is skipped, not passed.
+    set_tests_properties(driver_fault_${case}_np${np} PROPERTIES LABELS "driver" PROCESSORS ${np} TIMEOUT 600
+                         SKIP_RETURN_CODE 77)
   endforeach()
 endforeach()

@@ -121,6 +121,20 @@ def output_under_file(c):
         fail(f"something was written: {entries(c.work)}")
 
 
+def output_not_writable(c):
+    """A directory without write permission (root may write anywhere: the
+    test is skipped, status 77, when run as root)."""
+    if os.geteuid() == 0:
+        print("SKIP: root writes into any directory")
+        sys.exit(77)
+    os.makedirs(c.path("locked"))
+    os.chmod(c.path("locked"), 0o555)
+    c.expect_failure(c.launch([c.deck, "--set", "Output/Directory=locked/run"]), "run", 2,
+                     ["'Nami/Output/Directory' = 'locked/run'", "cannot write in 'locked'", "accepted:"])
+    if entries(c.path("locked")):
+        fail(f"something was written: {entries(c.path('locked'))}")
+
+
 def output_uncreatable(c):
     """A directory nobody can create (in /proc): refused, on every rank, exit 2."""
     c.expect_failure(c.launch([c.deck, "--set", "Output/Directory=/proc/nami_cannot_create/run"]), "run", 2,
@@ -176,8 +190,8 @@ def snapshot_full(c):
 
 def checkpoint_full(c):
     """The checkpoint of step 40 cannot be written: the one of step 20 stays."""
-    status, _, _ = c.run(c.launch([c.deck, "--set", "Output/Directory=out", *STEPPED, "--set", "Time/Maximum Steps=20"]),
-                         "first")
+    status, _, _ = c.run(c.launch([c.deck, "--set", "Output/Directory=out", *STEPPED,
+                                   "--set", "Time/Maximum Steps=20"]), "first")
     if status != 0:
         fail(f"the first run exited with {status}")
     os.symlink("/dev/full", c.path("out", "checkpoint.h5.tmp"))
@@ -270,12 +284,15 @@ def restart_other_deck(c):
         fail("the refused restart created its output directory")
 
 
-def restart_other_spacing(c):
+def restart_other_spacing_kernel(c):
+    """The same deck at another resolution and with another kernel."""
     restart_setup(c)
     c.expect_failure(c.launch([c.deck, "--set", "Output/Directory=b", "--set", "Scene/Particle Spacing=0.01",
-                               "--restart", "a/checkpoint.h5"]), "restart", 2,
+                               "--set", "Kernel/Type=Quintic Spline", "--restart", "a/checkpoint.h5"]), "restart", 2,
                      ["the particle spacing is 0.0075 in the checkpoint, 0.01 in this deck",
-                      "the smoothing length is 0.01125 in the checkpoint, 0.015 in this deck"])
+                      "the kernel is Wendland C2 in the checkpoint, Quintic Spline in this deck",
+                      "the smoothing length is 0.01125 in the checkpoint, 0.015 in this deck",
+                      "'Nami/Scene/Particle Spacing' is 0.0075 in the checkpoint, 0.01 in this deck"])
 
 
 def restart_unreadable(c):
@@ -304,10 +321,10 @@ def one_rank_fails(c):
                                      "MPI_Abort ends the job"])
 
 
-CASES = {f.__name__: f for f in (output_under_file, output_uncreatable, csv_full_at_start, csv_full_mid_run,
-                                 snapshot_full, checkpoint_full, memory_too_large, memory_limit, dry_run,
-                                 dry_run_too_large, memory_estimate_tracks_run, restart_other_deck, restart_other_spacing, restart_unreadable,
-                                 one_rank_fails)}
+CASES = {f.__name__: f for f in (
+    output_under_file, output_not_writable, output_uncreatable, csv_full_at_start, csv_full_mid_run, snapshot_full,
+    checkpoint_full, memory_too_large, memory_limit, dry_run, dry_run_too_large, memory_estimate_tracks_run,
+    restart_other_deck, restart_other_spacing_kernel, restart_unreadable, one_rank_fails)}
 
 
 def main():
