@@ -28,6 +28,13 @@ class Hdf5Quiet {
 /// std::runtime_error("<what>: <HDF5's innermost reason>").
 [[noreturn]] void hdf5Failure(const std::string& what);
 
+/// Collective over comm (none when MPI_COMM_NULL): throws on every rank when
+/// `ok` is false on any, with HDF5's reason where it failed. A collective
+/// call that failed on some ranks only (a full disk seen by the ranks that
+/// write) must not let the others go on to the next one and wait there
+/// (see core/AgreedError.hpp).
+void agreeOrThrow(bool ok, const std::string& what, MPI_Comm comm);
+
 /// Owns one HDF5 identifier and closes it with the matching H5?close.
 class H5Handle {
  public:
@@ -44,6 +51,11 @@ class H5Handle {
   hid_t get() const { return id_; }
   /// Closes now and reports a failure, which the destructor cannot.
   void close(const std::string& what);
+  /// Lets go of the identifier without closing it. For a file whose write
+  /// failed (a full disk): its close would fail too and leave it half
+  /// closed, and HDF5's own clean-up at exit crashes on such a file; left
+  /// open, the clean-up closes it once and the run ends with its error.
+  void abandon() { id_ = -1; }
 
  private:
   hid_t id_ = -1;
@@ -53,18 +65,38 @@ class H5Handle {
 /// Collective over comm. Creation truncates an existing file.
 H5Handle createParallelFile(const std::string& path, MPI_Comm comm);
 H5Handle openParallelFile(const std::string& path, MPI_Comm comm);
-/// Whether `ok` holds on every rank of comm (collective): a failure on one
-/// rank becomes a failure on all, so that no rank publishes a partial file.
-bool onAllRanks(bool ok, MPI_Comm comm);
 
-/// Flushes to storage (MPI_File_sync) and closes: what a rename may publish.
-void flushAndClose(H5Handle& file, const std::string& path);
+/// Collective: flushes to storage (MPI_File_sync) and closes, what a rename
+/// may publish; a failed flush throws on every rank.
+void flushAndClose(H5Handle& file, const std::string& path, MPI_Comm comm);
 
-/// This rank's rows [offset, offset + count) of `total` rows.
+/// Counts a file for abandonedHdf5Files().
+void countAbandonedFile();
+
+/// Collective: creates `path`, runs write(file id), then flushes and closes
+/// it. When writing fails (a full disk), the file is abandoned (see
+/// H5Handle::abandon and io/AbandonedFiles.hpp) and the exception goes on.
+template <class Write>
+void writeParallelFile(const std::string& path, MPI_Comm comm, Write write)
+{
+  H5Handle file = createParallelFile(path, comm);
+  try {
+    write(file.get());
+    flushAndClose(file, path, comm);
+  } catch (...) {
+    file.abandon();
+    countAbandonedFile();
+    throw;
+  }
+}
+
+/// This rank's rows [offset, offset + count) of `total` rows, and the ranks
+/// that transfer theirs together (a failure on one is every one's).
 struct RowBlock {
   hsize_t offset = 0;
   hsize_t count = 0;
   hsize_t total = 0;
+  MPI_Comm comm = MPI_COMM_NULL;
 };
 /// Rows of consecutive ranks follow each other in rank order (MPI_Exscan).
 RowBlock stackRows(long long localRows, MPI_Comm comm);
@@ -86,6 +118,11 @@ void writeAttribute(hid_t object, const std::string& name, long long value);
 double readDoubleAttribute(hid_t object, const std::string& name);
 long long readIntegerAttribute(hid_t object, const std::string& name);
 std::vector<std::string> attributeNames(hid_t object);
+
+/// A text of any length as a 1-D byte dataset: written from rank 0's copy
+/// (collective; the others pass the same text or any), read whole by every rank.
+void writeText(hid_t where, const std::string& name, const std::string& text, MPI_Comm comm);
+std::string readText(hid_t where, const std::string& name);
 /// Names of the links in a group, in name order.
 std::vector<std::string> linkNames(hid_t group);
 
