@@ -23,7 +23,7 @@ constexpr double gib = 1024.0 * 1024.0 * 1024.0;
 
 // The bytes a particle costs above the start-up footprint:
 //
-//   B = P (8 F + 4 n) [+ 32 n + 8 (k + 1) with ISPH]
+//   B = P (8 F + 4 n) [+ 14 n + 8 (k + 1) with ISPH]
 //
 // n: lattice points within the kernel support (25 in 2D, 93 in 3D at
 // h = 1.5 dx), each one int of the neighbour list (NeighborList stores
@@ -33,10 +33,10 @@ constexpr double gib = 1024.0 * 1024.0 * 1024.0;
 // the dam breaks at 1.2e5 and 6.7e4 particles, 2 ranks); P = 1.6 the peak
 // over what is held (rebuild and migration buffers, Tpetra maps: measured
 // 1.35 in 3D and 1.73 in 2D). ISPH adds its matrix, n entries a row with
-// value, column and the preconditioner's copy (32 bytes each), and the
-// GMRES basis of k = Num Blocks vectors. Measured peaks above start-up:
-// EISPH 638 (2D, model 570) and 1180 (3D, model 1389); ISPH 2136 (2D,
-// model 2178) and 3775 (3D, 2.7e4 particles, model 5173).
+// value, column and slot (14 bytes each, schemes/PressureMatrix.hpp), and
+// k vectors: the GMRES basis of k = Num Blocks, or about 5 for CG and the
+// other short recurrences. Measured peaks above start-up: EISPH 638 (2D,
+// model 570) and 1180 (3D, model 1389).
 constexpr double peakFactor = 1.6;
 constexpr double fieldDoubles[2] = {32.0, 62.0};
 
@@ -98,8 +98,8 @@ MemoryEstimate estimateMemory(const Teuchos::Comm<int>& comm, const Teuchos::Par
   const auto& schemeList = input.sublist("Scheme");
   if (schemeName(schemeList) == "ISPH") {
     const auto& solver = schemeList.sublist("Linear Solver");
-    const int blocks = solver.isType<int>("Num Blocks") ? solver.get<int>("Num Blocks") : 0;
-    e.bytesPerParticle += 32.0 * n + 8.0 * (blocks + 1);
+    const int vectors = solver.isType<int>("Num Blocks") ? solver.get<int>("Num Blocks") + 1 : 5;
+    e.bytesPerParticle += 14.0 * n + 8.0 * vectors;
   }
   const double startup = static_cast<double>(peakResidentBytes());
   Teuchos::reduceAll(comm, Teuchos::REDUCE_MAX, startup, Teuchos::outArg(e.startupBytes));

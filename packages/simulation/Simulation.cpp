@@ -411,7 +411,7 @@ RunSummary Simulation<Dim>::summarize(const std::string& status, const std::stri
   double rssAll[2] = {0.0, 0.0};
   Teuchos::reduceAll(comm, Teuchos::REDUCE_SUM, 2, rss, rssAll);
   double held[2] = {static_cast<double>(particles_->bytes() + domain_->neighbors().bytes()),
-                    static_cast<double>(projection_->solver().bytes())};
+                    static_cast<double>(projection_->pressureBytes())};
   double heldAll[2] = {0.0, 0.0};
   Teuchos::reduceAll(comm, Teuchos::REDUCE_SUM, 2, held, heldAll);
   const double n = static_cast<double>(particles_->numGlobal());
