@@ -1,7 +1,7 @@
 <!-- Lobovsky et al. (2014) dam break, H = 0.3 m (2D section): a 0.6 m wide,
      0.3 m high water column against the left wall of a 1.61 m tank; pressure
      sensors 1-4 on the right wall at y = 3, 15, 30, 80 mm; water-level gauges
-     H1-H4. Experiment: ../shared/data/lobovsky2014_h300 (t sqrt(g/H), p/(rho g H)).
+     H1-H4. Experiment: verification/data/lobovsky2014_h300 (t sqrt(g/H), p/(rho g H)).
      Default resolution H/dx = 40 (dx = 7.5 mm, about 4,300 particles).
        mpirun -np 2 build/drivers/nami inputs/dam_break_2d.xml
      Set "Scheme/Name=ISPH" for the semi-implicit scheme and

@@ -7,7 +7,7 @@
      0.021, 0.061, 0.101, 0.141; all on the centre line y = 0.5 (as
      AQUAgpusph places them; the SPHERIC drawing puts them 0.176 from one
      side edge of the box). Gauges H1-H4 at x = 0.496, 0.992, 1.488, 2.638 on
-     y = 0.5. Experiment: ../shared/data/spheric_tc2.
+     y = 0.5. Experiment: verification/data/spheric_tc2.
      Default dx = 0.55/12 (about 20,000 particles, minutes on 2 cores); the
      SPHERIC reference resolution is "Scene/Particle Spacing=0.0183333"
      (0.55/30, about 2.6e5 particles).

@@ -6,7 +6,7 @@ find_program(NAMI_SYSTEM_PYTHON python3 PATHS /usr/bin NO_DEFAULT_PATH)
 set(inputs ${PROJECT_SOURCE_DIR}/inputs)
 set(here ${CMAKE_CURRENT_SOURCE_DIR})
 set(runs ${CMAKE_CURRENT_BINARY_DIR}/runs)
-set(data ${PROJECT_SOURCE_DIR}/../shared/data)
+set(data ${PROJECT_SOURCE_DIR}/verification/data)
 set(mpirun ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} 2 ${NAMI_MPIEXEC_FLAGS})
 
 function(nami_scheme_run name deck scheme)

@@ -1,5 +1,5 @@
 """Lobovsky et al. (2014) dam break, H = 0.3 m (inputs/dam_break_2d.xml), to
-t sqrt(g/H) = 7. Against the experiment (../shared/data/lobovsky2014_h300,
+t sqrt(g/H) = 7. Against the experiment (verification/data/lobovsky2014_h300,
 one repetition, "peak event 5"): at sensor 1 the impact time (first
 p/(rho g H) > 0.2), the peak as a ratio to the experiment's, and the mean over
 the post-impact plateau t* in [3, 5]; for sensors 1-4 the RMS difference over
@@ -31,7 +31,7 @@ from suite.readers import series
 TITLE = "Lobovsky 2014 dam break (2D), H = 0.3 m"
 DECK = "../../../inputs/dam_break_2d.xml"
 REFERENCE = "experiment, Lobovsky et al. (2014) J. Fluids Struct. 48, sensors 1-4 and gauges H1-H4."
-DATA = Path(__file__).resolve().parents[3].parent / "shared" / "data" / "lobovsky2014_h300"
+DATA = Path(__file__).resolve().parents[2] / "data" / "lobovsky2014_h300"
 SPACINGS = (0.015, 0.0075, 0.00375)  # H/dx = 20, 40, 80
 QUICK = 0.0075
 

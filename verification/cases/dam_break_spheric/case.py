@@ -1,7 +1,7 @@
 """SPHERIC test 2 (Kleefsman et al. 2005, MARIN): a 3D dam break hitting a box
 (inputs/dam_break_3d.xml; sensors on the box's centre line, y = 0.5, as in
 AQUAgpusph), to t = 2 s. Against the experiment
-(../shared/data/spheric_tc2): for P1 and P3 the impact time (first
+(verification/data/spheric_tc2): for P1 and P3 the impact time (first
 p > 0.2 rho g H, H = 0.55 m) and the peak as a ratio to the experiment's;
 the RMS difference of P1-P8 over t in [0.3, 2] s relative to rho g H (the
 experiment smoothed over 1 ms); the RMS difference of the gauges H1-H4 over
@@ -32,7 +32,7 @@ from suite.readers import series
 TITLE = "SPHERIC test 2: 3D dam break on a box"
 DECK = "../../../inputs/dam_break_3d.xml"
 REFERENCE = "experiment, Kleefsman et al. (2005) / SPHERIC test case 2: pressures P1-P8, water heights H1-H4."
-DATA = Path(__file__).resolve().parents[3].parent / "shared" / "data" / "spheric_tc2" / "test_case_2_exp_data.dat"
+DATA = Path(__file__).resolve().parents[2] / "data" / "spheric_tc2" / "test_case_2_exp_data.dat"
 H, RHO0, G = 0.55, 1000.0, 9.81
 
 
