@@ -15,7 +15,7 @@ import time
 from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
-from suite.harness import ROOT, check_bounds, discover, execute, read_csv, write_csv  # noqa: E402
+from suite.harness import ROOT, check_bounds, discover, execute, known_defects, read_csv, write_csv  # noqa: E402
 from suite.report import write_report  # noqa: E402
 
 
@@ -43,7 +43,7 @@ def main():
     out = Path(args.out or Path(args.build) / ("verification-quick" if args.quick else "verification-results"))
     cases = discover([c for c in args.cases.split(",") if c])
 
-    rows_by_case, failures = {}, []
+    rows_by_case, failures, defects = {}, [], []
     start = time.time()
     for case in cases if not args.report_only else []:
         runs = [r for r in case.runs() if r.quick or not args.quick]
@@ -62,6 +62,9 @@ def main():
                 for f in check_bounds(case, row):
                     print("  FAIL " + f, flush=True)
                     failures.append(f)
+                for d in known_defects(case, row):
+                    print("  KNOWN DEFECT " + d, flush=True)
+                    defects.append(d)
         rows_by_case[case.NAME] = rows
         write_csv(out / f"{case.NAME}.csv", rows)
     print(f"{sum(len(v) for v in rows_by_case.values())} runs in {time.time() - start:.0f} s; results in {out}/")
@@ -77,6 +80,8 @@ def main():
         write_report(shown, rows_by_case, report, "/usr/bin/python3 verification/run_suite.py --build build"
                      + (" --quick" if args.quick else ""))
         print(f"report: {report / 'README.md'}")
+    if defects:
+        print(f"{len(defects)} known defect(s), recorded in verification/findings.md:\n  " + "\n  ".join(defects))
     if failures:
         print(f"{len(failures)} bound(s) failed:\n  " + "\n  ".join(failures))
         sys.exit(1)

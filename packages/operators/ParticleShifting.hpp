@@ -64,19 +64,13 @@
 // lattice, off by the disorder elsewhere and low by the missing share of a
 // truncated support. On a block perturbed by 0.1 dx it leaves 3-6 % of a
 // linear field's change |G| |dr| inside the fluid, 11-20 % near the surface
-// (unit test). The renormalised gradient [sum_j V_j (phi_j - phi_i) grad_i
-// W_ij] M_i^-1, M_i = sum_j V_j (x_j - x_i) (x) grad_i W_ij (Bonet & Lok
-// 1999), exact for a linear field on any arrangement, was tried first and
-// given up: with it the 2D dam break (inputs/dam_break_2d.xml with shifting,
-// A = 2) blew up at the impact on the far wall in both schemes (t = 0.27 s,
-// speed 20 U_ref, the particle inside the wall), and so it did with M_i^-1
-// only away from the surface (ISPH, 0.30 s) or over fluid neighbours only
-// (EISPH, 0.33 s), while with g both run to t = 0.8 s (not tested further), as
-// they do without any velocity correction. The first-order term is a
-// forward-Euler step with a central difference, which amplifies grid-scale
-// noise where a large shift (the cap binds there) meets the steep gradients
-// of an impact; why g's smaller gradient at a truncated support keeps it in
-// check and M_i^-1 does not was not pursued further.
+// (unit test). Not the renormalised gradient [sum_j V_j (phi_j - phi_i)
+// grad_i W_ij] M_i^-1, M_i = sum_j V_j (x_j - x_i) (x) grad_i W_ij (Bonet &
+// Lok 1999), exact for a linear field on any arrangement: with it the 2D dam
+// break with shifting blows up at the impact on the far wall in both schemes
+// (verification/findings.md). The first-order term is a forward-Euler step
+// with a central difference, which amplifies grid-scale noise where a large
+// shift (the cap binds there) meets the steep gradients of an impact.
 // Walls take part with their velocity (0) and their extrapolated pressure.
 // The pressure matters for EISPH, which starts each step from the last one;
 // for ISPH it is the initial guess, and in both it keeps the written pressure

@@ -17,16 +17,25 @@ function(nami_scheme_run name deck scheme)
                        TIMEOUT 1200)
 endfunction()
 
-# ISPH's still tank runs at alpha = 0.002: ISPH has no long-wave limit on alpha
-# (stable to 0.03 and beyond in the stability_alpha map), and its settled
-# pressure needs the stronger density relaxation (bottom pressure 2.2 % high at
-# the default 5e-4, 0.1 % at 0.002). EISPH keeps the default, which its
-# long-wave limit (pi h / 2 H)^2 / 4 = 8.7e-4 at H/dx = 40 bounds.
-set(hydrostatic_eisph_options)
-set(hydrostatic_isph_options --set "Scheme/Density Relaxation=0.002")
+# The hydrostatic gate, every parameter it depends on named here rather than
+# left to defaults that may change. What it checks is narrower than the deck:
+# one snapshot at t = 1 s of inputs/hydrostatic_2d.xml (which runs to 2 s), the
+# RMS speed (not the largest), and ISPH at alpha = 0.002 (default 5e-4). The
+# deck as shipped meets the original criteria (bottom pressure within 2 %,
+# largest speed below 1 % of sqrt(g H)) with neither scheme; the numbers are in
+# verification/findings.md ("The hydrostatic gate") and README's status.
+# EISPH keeps the default alpha, which its long-wave limit (pi h / 2 H)^2 / 4 =
+# 8.7e-4 at H/dx = 40 bounds; ISPH has no such limit (stable to 0.1 in the
+# stability_alpha map). ISPH's tolerance is the relative residual of its solve;
+# any converged Krylov method gives the same pressure to within it.
+set(hydrostatic_common --set "Time/End Time=1.0" --set "Scene/Particle Spacing=0.0075"
+    --set "Kernel/Type=Wendland C2" --set "Kernel/Smoothing Length Ratio=1.5" --set "Time/CFL Number=0.1")
+set(hydrostatic_eisph_options --set "Scheme/Density Relaxation=0.0005" --set "Scheme/Sweeps=1")
+set(hydrostatic_isph_options --set "Scheme/Density Relaxation=0.002"
+    --set "Scheme/Linear Solver/Convergence Tolerance=1e-8")
 foreach(scheme EISPH ISPH)
   string(TOLOWER ${scheme} s)
-  nami_scheme_run(hydrostatic_${s} hydrostatic_2d.xml ${scheme} --set "Time/End Time=1.0" ${hydrostatic_${s}_options})
+  nami_scheme_run(hydrostatic_${s} hydrostatic_2d.xml ${scheme} ${hydrostatic_common} ${hydrostatic_${s}_options})
   add_test(NAME acceptance_hydrostatic_${s}
     COMMAND ${NAMI_SYSTEM_PYTHON} ${here}/check_hydrostatic.py ${runs}/hydrostatic_${s} 0.3)
   set_tests_properties(acceptance_hydrostatic_${s} PROPERTIES FIXTURES_REQUIRED hydrostatic_${s} LABELS acceptance)

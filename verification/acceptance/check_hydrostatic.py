@@ -1,13 +1,16 @@
 #!/usr/bin/python3
-"""Hydrostatic tank acceptance check (issue: ISPH and EISPH schemes).
+"""Hydrostatic tank acceptance check.
 
 Reads the last snapshot of a run and compares with the analytic
 P = rho g (H - y):
   - L2 error of the fluid pressure relative to rho g H      < 3 %
   - bottom pressure (mean over the lowest fluid row)        within 2 %
-  - residual speed, the RMS over fluid particles             < 1 % of sqrt(g H)
-The largest speed is printed too: a few particles at the meniscus where the
-free surface meets a side wall move faster (3-5 % of sqrt(g H) at t = 1 s).
+  - RMS speed over the fluid particles                      < 1 % of sqrt(g H)
+The largest speed is printed, not bounded: 3.3-3.5 % of sqrt(g H) at t = 1 s
+in the acceptance runs, 7.5 % at the deck's end, 2 s, with hundreds of
+particles above 1 % (verification/findings.md, "The hydrostatic gate").
+The acceptance runs stop at t = 1 s, not at the deck's End Time; the
+CMakeLists.txt beside this file names every parameter they depend on.
 Usage: check_hydrostatic.py RUN_DIR [H] [rho0] [g]
 """
 import glob

@@ -139,7 +139,27 @@ def check_bounds(case, row):
             failures.append(f"{case.NAME}/{row['run_id']}: {metric} not finite (bound {bound:g})")
         elif value > bound:
             failures.append(f"{case.NAME}/{row['run_id']}: {metric} = {value:.4g} > bound {bound:g}")
+    # A known defect is checked the other way round: the run must still show it, so that the record of it
+    # (verification/findings.md, README) cannot outlive a fix unnoticed.
+    for metric, bound in getattr(case, "KNOWN_DEFECTS", {}).items():
+        if metric not in row["metrics"]:
+            continue
+        value = row["metrics"][metric]
+        if not math.isfinite(value):
+            failures.append(f"{case.NAME}/{row['run_id']}: {metric} not finite (known defect, > {bound:g})")
+        elif value <= bound:
+            failures.append(f"{case.NAME}/{row['run_id']}: known defect {metric} = {value:.4g} is now within "
+                            f"{bound:g}: move it to BOUNDS and update the findings")
     return failures
+
+
+def known_defects(case, row):
+    """Messages for the known defects one quick run still shows (not failures: recorded in the findings)."""
+    if row["status"] == "failed" or "metric_error" in row:
+        return []
+    return [f"{case.NAME}/{row['run_id']}: {metric} = {row['metrics'][metric]:.4g} > {bound:g}"
+            for metric, bound in getattr(case, "KNOWN_DEFECTS", {}).items()
+            if metric in row["metrics"] and row["metrics"][metric] > bound]
 
 
 def portable(text, out_dir):

@@ -70,6 +70,11 @@ def case_section(case, rows, doc_dir, fig_dir):
         lines.append("Bounds checked on the quick runs (CI): " +
                      ", ".join(f"{m} <= {b:g}" for m, b in bounds.items()) + ".")
         lines.append("")
+    defects = getattr(case, "KNOWN_DEFECTS", {})
+    if defects:
+        lines.append("Known defects, checked on the quick runs to be still present (verification/findings.md): " +
+                     ", ".join(f"{m} > {b:g}" for m, b in defects.items()) + ".")
+        lines.append("")
     primary = getattr(case, "PRIMARY", None)
     if primary:
         orders = observed_orders(rows, primary)

@@ -29,6 +29,7 @@ Measured from the snapshots (fluid particles, `/position`, `/kind`, attribute
                        particle at the tip
   centre_pressure_error |mean p - mean p_exact| / p0 over the particles with
                        x^2/a^2 + y^2/b^2 < 0.04, last snapshot
+  centre_pressure_error_max  the same, largest over all snapshots
   pressure_L2          RMS of p - p_exact over the fluid, / p0, last snapshot
   velocity_L2          RMS of |u - u_exact|, / (A0 R), last snapshot
   ellipse_fit_residual RMS of sqrt(x^2/al + y^2/be) - 1 over the particles the
@@ -55,11 +56,25 @@ pressure carries waves at its c_eff = O(h/dt), so a single snapshot's pressure
 error depends on their phase; ISPH's centre pressure drifts to twice the exact
 value by t = 0.008 s at R/dx = 20 and 40 and is within 24 % at R/dx = 80.
 
+Known defect: neither scheme gets the drop's pressure. At R/dx = 20 the
+centre pressure of ISPH rises steadily from t = 5 ms on, to 1.95 times the
+exact at 8 ms (the same with alpha = 0 and with the solver at 1e-12);
+EISPH's swings between 0.46 and 2.8 times the exact over 5-8 ms (its waves)
+and is 0.71 times it at the last snapshot, so the last-snapshot metrics catch
+it only by phase. The cause is the strained
+lattice (doc/theory.md section 9): at 8 ms the moment of the particles around
+the centre, g M = -g sum_j V_j r_ij (x) grad_i W_ij (from the ISPH
+snapshot), is 1.006 across the drop and 0.578 along it, so the SPH divergence of the exact, divergence-free
+velocity reads a compression of -0.43 A, and the projection answers it with
+pressure. centre_pressure_error_max is 0.97 (ISPH) and 1.89 (EISPH) against
+the known-defect bound 0.5, half the error of a zero pressure field: a drop
+whose pressure has the right size everywhere in time meets it. The quick
+runs check that the defect is still there (KNOWN_DEFECTS), so that the record
+in verification/findings.md and README cannot outlive a fix.
+
 BOUNDS (quick runs, R/dx = 20, EISPH and ISPH) are twice the larger of the two
 schemes' measured values, so that a change that doubles an error fails and
-round-off or the rank count does not. The pressure metrics get none: at this
-resolution ISPH's are at the level of a zero pressure field (p_centre = 1,
-p_L2 = 0.58).
+round-off or the rank count does not.
 """
 import glob
 import os
@@ -92,6 +107,7 @@ BOUNDS = {
     "velocity_L2": 0.18,
     "ellipse_fit_residual": 0.035,
 }
+KNOWN_DEFECTS = {"centre_pressure_error_max": 0.5}
 
 _HERE = os.path.dirname(os.path.abspath(__file__))
 
@@ -197,6 +213,18 @@ def _axes_series(frames, radius, a0, centre):
     return np.array(rows)
 
 
+def _centre_pressure_error(frame, state, centre, rho0):
+    """|mean p - mean p_exact| / p0 over the particles with x^2/a^2 + y^2/b^2 < 0.04; None if there are none."""
+    A, a, b, dA = state
+    x = frame["x"] - centre
+    level = (x[:, 0] / a) ** 2 + (x[:, 1] / b) ** 2
+    zone = level < 0.04
+    if not zone.any():
+        return None
+    p0 = 0.5 * rho0 * a * a * (A * A - dA)
+    return float(abs(frame["pressure"][zone].mean() - p0 * (1.0 - level[zone]).mean()) / p0)
+
+
 def metrics(run, out_dir):
     radius, a0, rho0, centre = drop_parameters(run.set)
     frames = _snapshots(out_dir)
@@ -223,10 +251,12 @@ def metrics(run, out_dir):
     p0 = 0.5 * rho0 * a * a * (A * A - dA)
     if "pressure" in last:
         p_exact = p0 * np.maximum(0.0, 1.0 - level)
-        centre_zone = level < 0.04
-        if centre_zone.any():
-            result["centre_pressure_error"] = float(abs(last["pressure"][centre_zone].mean() -
-                                                        p_exact[centre_zone].mean()) / p0)
+        centre_errors = [e for e in (_centre_pressure_error(f, state, centre, rho0) for f, state in zip(frames, exact))
+                         if e is not None]
+        if _centre_pressure_error(last, exact[-1], centre, rho0) is not None:
+            result["centre_pressure_error"] = _centre_pressure_error(last, exact[-1], centre, rho0)
+        if centre_errors:
+            result["centre_pressure_error_max"] = float(max(centre_errors))
         result["pressure_L2"] = float(np.sqrt(np.mean((last["pressure"] - p_exact) ** 2)) / p0)
     if "velocity" in last:
         u_exact = np.column_stack((-A * x[:, 0], A * x[:, 1]))

@@ -8,8 +8,9 @@ from the first to the last sample.
 
 Bounds (quick runs at H/dx = 40 to 1 s, both schemes): the issue's 3 % L2 and
 1 % RMS speed; bottom pressure 2.5 % (the acceptance criterion's 2 % holds for
-EISPH, 1.8 %; ISPH measures 2.2 %, which the disabled acceptance test keeps
-visible); kinetic energy 1e-3 of M g H / 2. H/dx = 20 is too coarse for these
+EISPH, 1.8 %; ISPH measures 2.2 % at the deck's alpha, the acceptance test runs
+it at 0.002); kinetic energy 1e-3 of M g H / 2. At the deck's 2 s neither
+scheme meets these (verification/findings.md, "The hydrostatic gate"). H/dx = 20 is too coarse for these
 bounds (bottom 4.8 % EISPH, 11 % ISPH at 1 s) and is run only in the full suite.
 """
 import numpy as np
