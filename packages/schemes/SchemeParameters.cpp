@@ -23,17 +23,22 @@ void declareSchemeParameters(Teuchos::ParameterList& valid)
   addInteger(scheme, "Sweeps", 1, 1, 1000, "EISPH: explicit sweeps of eq. (14) per step (research knob)");
   // The Dirichlet columns are eliminated (schemes/PressureMatrix.hpp): the
   // matrix is symmetric positive definite, so CG applies. The tolerance is
-  // chosen from the suite's sweep (verification/cases/isph_tolerance).
+  // chosen from the suite's sweep (verification/cases/isph_tolerance): from
+  // 1e-4 to 1e-10 the Lobovsky sensors match the experiment alike (RMS
+  // 0.162-0.172 rho g H) and the still tank's errors do not order with the
+  // tolerance; 1e-5 keeps a factor 10 below the loosest and is 1.5 times
+  // cheaper than 1e-8.
   auto& solver = addSublist(scheme, "Linear Solver",
                             "ISPH: 'Type' is a Belos solver name (CG, GMRES, ...); every other entry goes to Belos "
                             "unchanged");
   solver.set("Type", std::string("CG"));
-  solver.set("Convergence Tolerance", 1e-8);
+  solver.set("Convergence Tolerance", 1e-5);
   solver.set("Maximum Iterations", 1000);
   markFreeForm(solver);
   auto& preconditioner = addSublist(scheme, "Preconditioner",
                                     "ISPH: 'Type' is an Ifpack2 preconditioner name, 'MueLu' (algebraic multigrid, "
-                                    "its parameters in the sublist 'MueLu', these defaults when it is not given) or "
+                                    "its parameters in the sublist 'MueLu', these defaults when it is not given; "
+                                    "use it with GMRES: CG stagnates with it on 2 or more ranks) or "
                                     "'None'; for an Ifpack2 type every other entry goes to Ifpack2 unchanged "
                                     "(CHEBYSHEV: 'chebyshev: max eigenvalue' is 2 when not given, the Gershgorin "
                                     "bound of the Jacobi-scaled matrix)");

@@ -7,10 +7,10 @@ to t sqrt(g/H) = 7). Errors against the references of those two cases
 also against the tightest tolerance's sensor-1 trace (RMS of the 17 ms moving
 averages over t* in [2, 7], rho g H), beside the wall time: the default is
 the loosest tolerance whose errors match the tight runs'. The preconditioners
-are compared at the default tolerance: Chebyshev (degree 6), MueLu (its
-defaults: plain aggregation, Chebyshev smoother), with GMRES(100) + Chebyshev
-on the same matrix for reference (the Krylov method ISPH used before the
-Dirichlet columns were eliminated).
+are compared at the default tolerance: CG + Chebyshev (degree 6), GMRES +
+MueLu (its defaults: plain aggregation, Chebyshev smoother; CG stagnates
+with MueLu on 2 ranks) and GMRES + Chebyshev on the same matrix (Belos'
+default restart, 300).
 
 No bounds: the case measures, it gates nothing (its choice is the default in
 packages/schemes/SchemeParameters.cpp).
@@ -25,7 +25,7 @@ DECK = "../../../inputs/hydrostatic_2d.xml"
 LOBOVSKY_DECK = "../../../inputs/dam_break_2d.xml"
 REFERENCE = "as the hydrostatic and Lobovsky cases; on Lobovsky also the tightest tolerance (1e-10)."
 TOLERANCES = ("1e-10", "1e-8", "1e-6", "1e-5", "1e-4")
-DEFAULT_TOLERANCE = "1e-8"
+DEFAULT_TOLERANCE = "1e-5"
 SPACING = 0.0075  # H/dx = 40 on both decks
 
 HERE = Path(__file__).resolve().parent
@@ -40,11 +40,10 @@ PRECONDITIONERS = {
 
 
 def solver(kind, tolerance):
-    out = {"Scheme/Linear Solver/Type": "CG" if kind != "gmres" else "GMRES",
+    out = {"Scheme/Linear Solver/Type": "CG" if kind == "cheb" else "GMRES",
            "Scheme/Linear Solver/Convergence Tolerance": tolerance,
            "Scheme/Linear Solver/Maximum Iterations": "2000"}
     if kind == "gmres":
-        out["Scheme/Linear Solver/Num Blocks"] = "100"
         out.update(PRECONDITIONERS["cheb"])
     else:
         out.update(PRECONDITIONERS[kind])
