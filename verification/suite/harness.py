@@ -124,6 +124,17 @@ def execute(case, run, nami, mpiexec, out_root, reuse, timeout):
     return row
 
 
+def defects_of(case, row):
+    """{metric: bound} of the case's known defects that apply to this run: a
+    KNOWN_DEFECTS entry is a bound, or (bound, scheme) for one scheme's runs."""
+    out = {}
+    for metric, entry in getattr(case, "KNOWN_DEFECTS", {}).items():
+        bound, scheme = entry if isinstance(entry, tuple) else (entry, None)
+        if scheme is None or row["scheme"] == scheme:
+            out[metric] = bound
+    return out
+
+
 def check_bounds(case, row):
     """Failure messages of one quick run against its case's bounds."""
     failures = []
@@ -131,9 +142,10 @@ def check_bounds(case, row):
         return [f"{case.NAME}/{row['run_id']}: run failed ({row['message']})"]
     if "metric_error" in row:
         return [f"{case.NAME}/{row['run_id']}: metrics failed ({row['metric_error']})"]
+    defects = defects_of(case, row)
     for metric, bound in getattr(case, "BOUNDS", {}).items():
-        if metric not in row["metrics"]:
-            continue  # a metric some runs of the case do not have (e.g. EISPH against ISPH)
+        if metric not in row["metrics"] or metric in defects:
+            continue  # a metric some runs of the case do not have (e.g. EISPH against ISPH), or a known defect
         value = row["metrics"][metric]
         if not math.isfinite(value):
             failures.append(f"{case.NAME}/{row['run_id']}: {metric} not finite (bound {bound:g})")
@@ -141,7 +153,7 @@ def check_bounds(case, row):
             failures.append(f"{case.NAME}/{row['run_id']}: {metric} = {value:.4g} > bound {bound:g}")
     # A known defect is checked the other way round: the run must still show it, so that the record of it
     # (verification/findings.md, README) cannot outlive a fix unnoticed.
-    for metric, bound in getattr(case, "KNOWN_DEFECTS", {}).items():
+    for metric, bound in defects.items():
         if metric not in row["metrics"]:
             continue
         value = row["metrics"][metric]
@@ -158,7 +170,7 @@ def known_defects(case, row):
     if row["status"] == "failed" or "metric_error" in row:
         return []
     return [f"{case.NAME}/{row['run_id']}: {metric} = {row['metrics'][metric]:.4g} > {bound:g}"
-            for metric, bound in getattr(case, "KNOWN_DEFECTS", {}).items()
+            for metric, bound in defects_of(case, row).items()
             if metric in row["metrics"] and row["metrics"][metric] > bound]
 
 

@@ -73,7 +73,8 @@ def case_section(case, rows, doc_dir, fig_dir):
     defects = getattr(case, "KNOWN_DEFECTS", {})
     if defects:
         lines.append("Known defects, checked on the quick runs to be still present (verification/findings.md): " +
-                     ", ".join(f"{m} > {b:g}" for m, b in defects.items()) + ".")
+                     ", ".join(f"{m} > {b[0]:g} ({b[1]})" if isinstance(b, tuple) else f"{m} > {b:g}"
+                               for m, b in defects.items()) + ".")
         lines.append("")
     primary = getattr(case, "PRIMARY", None)
     if primary:
