@@ -26,6 +26,7 @@
 
 #include "core/Kernel.hpp"
 #include "operators/NeighborLoop.hpp"
+#include "operators/OperatorsTestSupport.hpp"
 #include "operators/ParticleShifting.hpp"
 #include "operators/SummationDensity.hpp"
 #include "simulation/InputSchema.hpp"
@@ -38,31 +39,11 @@ using CommPtr = Teuchos::RCP<const Teuchos::Comm<int>>;
 constexpr double rho0 = 1000.0, beta = 0.95, coefficient = 2.0, cfl = 0.1;
 constexpr double fluid = static_cast<double>(ParticleKind::Fluid);
 
-/// A Block scene (no scheme) filling the unit box: periodic on every axis, or
-/// with free surfaces all round (the domain a little larger, not periodic).
+/// The unit-box lattice block of the operator tests (OperatorsTestSupport.hpp).
 template <int Dim>
 std::unique_ptr<Simulation<Dim>> makeBlock(const CommPtr& comm, double dx, bool periodic, double amplitude)
 {
-  Teuchos::ParameterList input("Nami");
-  input.set("Dimension", Dim);
-  input.sublist("Scheme").set("Name", std::string("None"));
-  auto& scene = input.sublist("Scene");
-  scene.set("Type", std::string("Block"));
-  scene.set("Particle Spacing", dx);
-  scene.set("Reference Density", rho0);
-  scene.sublist("Block").set("Lower Corner", Teuchos::Array<double>(Dim, 0.0));
-  scene.sublist("Block").set("Upper Corner", Teuchos::Array<double>(Dim, 1.0));
-  scene.sublist("Perturbation").set("Amplitude", amplitude);
-  auto& domain = input.sublist("Domain");
-  domain.set("Lower Corner", Teuchos::Array<double>(Dim, periodic ? 0.0 : -0.2));
-  domain.set("Upper Corner", Teuchos::Array<double>(Dim, periodic ? 1.0 : 1.2));
-  domain.set("Periodic Axes", periodic ? std::string(Dim == 2 ? "XY" : "XYZ") : std::string("None"));
-  validateRunInput(input);
-  auto sim = std::make_unique<Simulation<Dim>>(comm, input);
-  sim->particles().addField(fields::velocity, Dim);
-  sim->particles().addField(fields::pressure);
-  sim->particles().addField(fields::density);
-  return sim;
+  return testing::makeLatticeBlock<Dim>(comm, dx, rho0, periodic, amplitude);
 }
 
 /// What ProjectionStep does before a shift: the list checked against the
