@@ -158,7 +158,9 @@ StepReport ProjectionStep<Dim>::advance(double dt)
     // Any rebuild since the last solve (also one forced at a checkpoint) changes the pattern.
     const bool patternChanged = domain_.counters().rebuilds != seenRebuilds_;
     seenRebuilds_ = domain_.counters().rebuilds;
-    report.pressure = solver_->solve(particles_, domain_, poisson_, patternChanged);
+    const PressureSolveStats stats = solver_->solve(particles_, domain_, poisson_, patternChanged);
+    report.iterations = stats.iterations;
+    report.residual = stats.residual;
   }
   {
     Teuchos::TimeMonitor t(timer("Nami: corrector and positions"));

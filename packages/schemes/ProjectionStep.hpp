@@ -14,6 +14,7 @@
 #include "operators/ParticleShifting.hpp"
 #include "operators/PressurePoisson.hpp"
 #include "schemes/PressureSolver.hpp"
+#include "schemes/Scheme.hpp"
 
 namespace nami {
 
@@ -26,11 +27,6 @@ struct ProjectionSettings {
   double smagorinskyConstant = 0.0;
   double particleSpacing = 0.0;  ///< dx, the filter width of the eddy viscosity
   ShiftingSettings shifting;     ///< Fickian particle shifting after each step (ParticleShifting.hpp); A = 0: none
-};
-
-struct StepReport {
-  bool rebuilt = false;
-  PressureSolveStats pressure;
 };
 
 template <int Dim>
@@ -55,6 +51,7 @@ class ProjectionStep {
   void resume();
 
   PressureSolver<Dim>& solver() { return *solver_; }
+  const ParticleSet<Dim>& particles() const { return particles_; }
   /// Bytes the pressure step holds on this rank beyond the particle fields:
   /// the PPE rows (PressurePoisson) and the solver's own.
   std::size_t pressureBytes() const { return poisson_.bytes() + solver_->bytes(); }

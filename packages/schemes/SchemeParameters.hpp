@@ -1,21 +1,18 @@
 #pragma once
-// The "Scheme" input sublist: which pressure scheme (EISPH or ISPH) and its
-// knobs; everything else of a deck stays the same between the two.
-#include <memory>
+// The "Scheme" input sublist: Scheme/Name, one of the registered schemes
+// (SchemeRegistry.hpp) or None, and the parameters each registered scheme
+// declares; everything else of a deck stays the same between schemes.
+#include <string>
 
 #include <Teuchos_ParameterList.hpp>
 
-#include "schemes/ProjectionStep.hpp"
-
 namespace nami {
 
+/// Declares Scheme/Name (the registered names and None) and every registered
+/// scheme's parameters. Throws InputError when a registration failed.
 void declareSchemeParameters(Teuchos::ParameterList& valid);
 
-/// "None" (no time stepping), "EISPH" or "ISPH".
+/// A registered scheme's name, or "None" (no time stepping).
 std::string schemeName(const Teuchos::ParameterList& schemeList);
-
-/// The pressure solver named in a validated "Scheme" sublist.
-template <int Dim>
-std::unique_ptr<PressureSolver<Dim>> makePressureSolver(const Teuchos::ParameterList& schemeList);
 
 }  // namespace nami

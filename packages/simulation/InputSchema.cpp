@@ -7,6 +7,7 @@
 #include "partition/PartitionParameters.hpp"
 #include "scene/SceneParameters.hpp"
 #include "schemes/SchemeParameters.hpp"
+#include "schemes/SchemeRegistry.hpp"
 #include "simulation/RunParameters.hpp"
 
 namespace nami {
@@ -27,6 +28,22 @@ int dimensionOf(const Teuchos::ParameterList& input)
   if (dim != 2 && dim != 3)
     throw InputError("parameter 'Nami/Dimension' = " + std::to_string(dim) + " is not accepted; accepted: 2, 3");
   return dim;
+}
+
+// The libraries of Run/Scheme Libraries (from the deck, or an override) are
+// loaded first: the schemes they register belong to the schema.
+void loadSchemeLibraries(Teuchos::ParameterList& input, const std::vector<std::string>& overrides)
+{
+  const std::string parameter = "Run/Scheme Libraries";
+  for (const auto& assignment : overrides)
+    if (assignment.rfind(parameter + "=", 0) == 0) applyOverride(input, *validInput(dimensionOf(input)), assignment);
+  if (!input.isSublist("Run") || !input.sublist("Run").isParameter("Scheme Libraries")) return;
+  const auto& run = input.sublist("Run");
+  if (!run.isType<Teuchos::Array<std::string>>("Scheme Libraries"))
+    throw InputError("parameter 'Nami/" + parameter + "' must be an Array(string) of library paths, got type '" +
+                     run.getEntry("Scheme Libraries").getAny().typeName() + "'");
+  for (const auto& path : run.get<Teuchos::Array<std::string>>("Scheme Libraries"))
+    loadSchemeLibrary(path, "Nami/" + parameter);
 }
 }  // namespace
 
@@ -57,6 +74,7 @@ Teuchos::RCP<Teuchos::ParameterList> loadInput(const std::string& path, const st
   // A "Dimension=3" override changes the schema the others are read against.
   for (const auto& assignment : overrides)
     if (assignment.rfind(std::string(dimensionName) + "=", 0) == 0) applyOverride(*input, *validInput(2), assignment);
+  loadSchemeLibraries(*input, overrides);
   const auto valid = validInput(dimensionOf(*input));
   for (const auto& assignment : overrides) applyOverride(*input, *valid, assignment);
   validateInput(*input, *valid);

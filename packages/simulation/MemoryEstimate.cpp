@@ -15,6 +15,7 @@
 #include "core/RawMpi.hpp"
 #include "input/InputValidation.hpp"
 #include "schemes/SchemeParameters.hpp"
+#include "schemes/SchemeRegistry.hpp"
 
 namespace nami {
 
@@ -96,10 +97,9 @@ MemoryEstimate estimateMemory(const Teuchos::Comm<int>& comm, const Teuchos::Par
   const double n = e.latticeNeighbours;
   e.bytesPerParticle = peakFactor * (8.0 * fieldDoubles[Dim - 2] + 4.0 * n);
   const auto& schemeList = input.sublist("Scheme");
-  if (schemeName(schemeList) == "ISPH") {
-    const auto& solver = schemeList.sublist("Linear Solver");
-    const int vectors = solver.isType<int>("Num Blocks") ? solver.get<int>("Num Blocks") + 1 : 5;
-    e.bytesPerParticle += 14.0 * n + 8.0 * vectors;
+  if (schemeName(schemeList) != "None") {
+    const SchemeTraits& traits = schemeRegistry().find(schemeName(schemeList)).traits;
+    if (traits.bytesPerParticle) e.bytesPerParticle += traits.bytesPerParticle(schemeList, n);
   }
   const double startup = static_cast<double>(peakResidentBytes());
   Teuchos::reduceAll(comm, Teuchos::REDUCE_MAX, startup, Teuchos::outArg(e.startupBytes));

@@ -75,6 +75,10 @@ void declareRunParameters(Teuchos::ParameterList& valid, int dim)
             "GiB per MPI rank the run may use; a deck whose estimate (particles by kind from the scene, bytes per "
             "particle of the scheme, start-up footprint: `nami DECK --dry-run` prints it) exceeds it is refused. "
             "0 = what the node has: MemAvailable shared by the ranks on the node");
+  run.set("Scheme Libraries", Teuchos::Array<std::string>(),
+          "Shared libraries loaded before the deck is checked, each registering schemes that Scheme/Name may then "
+          "name (doc/extending.md); a path with a '/' is taken from the working directory, a bare name is searched "
+          "as dlopen does (LD_LIBRARY_PATH, the run path)");
 
   auto& output = addSublist(valid, "Output", "Where and how often results are written");
   addString(output, "Directory", "nami_output", "Folder for snapshots, series, checkpoints and the run log");

@@ -9,6 +9,7 @@
 #include <ostream>
 #include <sstream>
 #include <system_error>
+#include <variant>
 
 #include <Teuchos_CommHelpers.hpp>
 #include <Teuchos_TimeMonitor.hpp>
@@ -23,6 +24,7 @@
 #include "scene/InitialFlow.hpp"
 #include "scene/SceneParameters.hpp"
 #include "schemes/SchemeParameters.hpp"
+#include "schemes/SchemeRegistry.hpp"
 #include "simulation/BlowUpCheck.hpp"
 #include "simulation/OutputDirectory.hpp"
 #include "simulation/ParticleStatistics.hpp"
@@ -114,38 +116,24 @@ Simulation<Dim>::Simulation(const Teuchos::RCP<const Teuchos::Comm<int>>& comm, 
     if (restarted_ && state.scalars.count("reference velocity"))
       referenceVelocity_ = state.scalars.at("reference velocity");
 
-    ProjectionSettings<Dim> ps;
-    ps.poisson.referenceDensity = rho0;
     const GuardOutcome guard = applyStabilityGuard(input_, schemeName(schemeList), kernel_.smoothingLength(),
                                                    referenceHeight_, referenceVelocity_);
-    ps.poisson.densityRelaxation = guard.densityRelaxation;
     guardNotes_ = guard.notes;
-    densityRelaxation_ = guard.densityRelaxation;
-    ps.poisson.etaSquaredFactor = schemeList.get<double>("Eta Squared Factor");
-    ps.poisson.surfaceDensityRatio = closedBox ? 0.0 : schemeList.get<double>("Surface Density Ratio");
-    ps.poisson.gravity = gravity;
-    const auto& physics = input_.sublist("Physics");
-    ps.kinematicViscosity = physics.get<double>("Kinematic Viscosity");
-    if (physics.get<std::string>("Turbulence Model") == "Smagorinsky")
-      ps.smagorinskyConstant = physics.get<double>("Smagorinsky Constant");
-    if (physics.get<std::string>("Particle Shifting") == "Fickian") {
-      ps.shifting.coefficient = physics.get<double>("Shifting Coefficient");
-      ps.shifting.speed =
-          physics.get<std::string>("Shifting Speed") == "Particle" ? ShiftingSpeed::Particle : ShiftingSpeed::Fastest;
-    }
-    ps.particleSpacing = particleSpacing(input_.sublist("Scene"));
-    ps.gradientScale = 1.0 / latticeGradientMoment(kernel_, particleSpacing(input_.sublist("Scene")));
-    projection_ =
-        std::make_unique<ProjectionStep<Dim>>(*particles_, *domain_, kernel_, ps, makePressureSolver<Dim>(schemeList));
+    // The scheme sees the deck with the guard's alpha.
+    Teuchos::ParameterList guarded = input_;
+    guarded.sublist("Scheme").set("Density Relaxation", guard.densityRelaxation);
+    const SchemeSetup<Dim> setup{
+        *particles_, *domain_, kernel_, guarded, rho0, gravity, particleSpacing(input_.sublist("Scene")), !closedBox};
+    scheme_ = schemeRegistry().make<Dim>(schemeName(schemeList), setup);
     if (restarted_) {
-      projection_->resume();  // the checkpoint holds the pressure (boundary rows included) and nu_t
+      scheme_->resume();  // the checkpoint holds the pressure (boundary rows included) and nu_t
     } else {
       if (sceneList.get<std::string>("Initial Pressure") == "Hydrostatic") setHydrostaticPressure(g);
       setInitialFlow(*particles_, sceneList);
       domain_->updateGhosts({fields::velocity, fields::pressure});
       // Without gravity the flow's own initial speed is the reference (e.g. Taylor-Green's U).
       if (referenceVelocity_ == 0.0) referenceVelocity_ = maxFluidSpeed();
-      projection_->initialize();
+      scheme_->initialize();
     }
 
     const auto& output = input_.sublist("Output");
@@ -238,7 +226,7 @@ double Simulation<Dim>::maxFluidSpeed() const
 template <int Dim>
 void Simulation<Dim>::run(std::ostream& log)
 {
-  if (projection_)
+  if (scheme_)
     timeLoop(log);
   else
     reportParticleBlock(log);
@@ -284,7 +272,6 @@ void Simulation<Dim>::timeLoop(std::ostream& log)
                                 : std::numeric_limits<double>::infinity();
   const BlowUpBounds bounds{speedBound, stability.get<double>("Maximum Density Ratio") * rho0};
   const double particles = static_cast<double>(particles_->numGlobal());
-  const bool turbulent = projection_->settings().smagorinskyConstant > 0.0;
 
   if (!restarted_) {
     probes_->sample(*particles_, kernel_, time_);
@@ -295,7 +282,7 @@ void Simulation<Dim>::timeLoop(std::ostream& log)
     }
   }
   if (root)
-    log << "Nami " << projection_->solver().name() << ", " << Dim << "D, " << comm.getSize() << " rank(s), "
+    log << "Nami " << scheme_->name() << ", " << Dim << "D, " << comm.getSize() << " rank(s), "
         << particles_->numGlobal() << " particles, dx " << particleSpacing(input_.sublist("Scene"))
         << " m, from t = " << time_ << " s to " << endTime << " s (U_ref " << control.referenceVelocity << " m/s, H "
         << referenceHeight_ << " m)\n";
@@ -308,22 +295,23 @@ void Simulation<Dim>::timeLoop(std::ostream& log)
   GlobalId removedSoFar = domain_->counters().removed;
   while (time_ < endTime * (1.0 - 1e-12) && (maxSteps == 0 || step_ - firstStep < maxSteps)) {
     double eddy = 0.0;  // the last step's largest eddy viscosity bounds this step's viscous limit
-    if (turbulent)
-      Teuchos::reduceAll(comm, Teuchos::REDUCE_MAX, projection_->largestEddyViscosity(), Teuchos::outArg(eddy));
-    double dt = control.timeStep(kernel_.smoothingLength(), maxFluidSpeed(), nu + eddy, g);
+    Teuchos::reduceAll(comm, Teuchos::REDUCE_MAX, scheme_->largestEddyViscosity(), Teuchos::outArg(eddy));
+    double dt =
+        std::min(control.timeStep(kernel_.smoothingLength(), maxFluidSpeed(), nu + eddy, g), scheme_->timeStepLimit());
     // Spread the remainder over whole steps instead of ending on a sliver.
     const double remaining = endTime - time_;
     if (dt >= remaining)
       dt = remaining;
     else if (dt > 0.5 * remaining)
       dt = 0.5 * remaining;
-    const StepReport report = projection_->advance(dt);
+    const StepReport report = scheme_->advance(dt);
     time_ += dt;
     ++step_;
     totals_.steps++;
     totals_.particleSteps += particles;
-    totals_.solverIterations += report.pressure.iterations;
-    totals_.maxSolverIterations = std::max(totals_.maxSolverIterations, report.pressure.iterations);
+    totals_.solverIterations += report.iterations;
+    totals_.maxSolverIterations = std::max(totals_.maxSolverIterations, report.iterations);
+    if (report.residual > 0.0) totals_.iterativeSolver = true;
 
     const BlowUp blowUp = checkForBlowUp(*particles_, bounds);
     if (blowUp.found) {
@@ -358,7 +346,7 @@ void Simulation<Dim>::timeLoop(std::ostream& log)
       log << "step " << step_ << "  t " << std::setprecision(5) << time_ << " / " << endTime << " s  dt "
           << std::setprecision(3) << dt << "  " << rate << " particle-steps/s  ETA " << std::setprecision(3) << eta
           << " s";
-      if (report.pressure.residual > 0.0) log << "  solver " << report.pressure.iterations << " its";
+      if (report.residual > 0.0) log << "  solver " << report.iterations << " its";
       log << std::endl;
     }
   }
@@ -411,19 +399,17 @@ RunSummary Simulation<Dim>::summarize(const std::string& status, const std::stri
   double rssAll[2] = {0.0, 0.0};
   Teuchos::reduceAll(comm, Teuchos::REDUCE_SUM, 2, rss, rssAll);
   double held[2] = {static_cast<double>(particles_->bytes() + domain_->neighbors().bytes()),
-                    static_cast<double>(projection_->pressureBytes())};
+                    static_cast<double>(scheme_->bytes())};
   double heldAll[2] = {0.0, 0.0};
   Teuchos::reduceAll(comm, Teuchos::REDUCE_SUM, 2, held, heldAll);
   const double n = static_cast<double>(particles_->numGlobal());
   const long steps = std::max<long>(totals_.steps, 1);
-  const auto& schemeList = input_.sublist("Scheme");
   const auto& timeList = input_.sublist("Time");
 
   RunSummary s;
   s.set("status", status);
   s.set("message", message);
-  s.set("scheme", projection_->solver().name());
-  s.set("sweeps", static_cast<long>(schemeList.get<int>("Sweeps")));
+  s.set("scheme", scheme_->name());
   s.set("dimension", static_cast<long>(Dim));
   s.set("ranks", static_cast<long>(comm.getSize()));
   s.set("particles", static_cast<long>(particles_->numGlobal()));
@@ -431,21 +417,13 @@ RunSummary Simulation<Dim>::summarize(const std::string& status, const std::stri
   s.set("smoothing length", kernel_.smoothingLength());
   s.set("cfl number", timeList.get<double>("CFL Number"));
   s.set("fixed time step", timeList.get<double>("Fixed Time Step"));
-  s.set("density relaxation", densityRelaxation_);
   std::string notes;
   for (const auto& n : guardNotes_) notes += (notes.empty() ? "" : " | ") + n;
   s.set("stability guard", notes);
   s.set("kinematic viscosity", input_.sublist("Physics").get<double>("Kinematic Viscosity"));
   s.set("turbulence model", input_.sublist("Physics").get<std::string>("Turbulence Model"));
   s.set("particle shifting", input_.sublist("Physics").get<std::string>("Particle Shifting"));
-  s.set("shifting coefficient", projection_->settings().shifting.coefficient);
-  const ShiftReport& shifts = projection_->shiftTotals();
-  double largestShift = 0.0;
-  long capped = 0, mineCapped = shifts.capped;
-  Teuchos::reduceAll(comm, Teuchos::REDUCE_MAX, shifts.largest, Teuchos::outArg(largestShift));
-  Teuchos::reduceAll(comm, Teuchos::REDUCE_SUM, mineCapped, Teuchos::outArg(capped));
-  s.set("largest shift / dx", largestShift / particleSpacing(input_.sublist("Scene")));
-  s.set("capped shifts", capped);
+  for (const auto& [key, value] : scheme_->summary()) std::visit([&, k = key](const auto& v) { s.set(k, v); }, value);
   s.set("reference velocity", referenceVelocity_);
   s.set("steps", totals_.steps);
   s.set("final time", time_);
@@ -486,8 +464,7 @@ void Simulation<Dim>::reportSummary(const RunSummary& summary, std::ostream* log
       };
       auto& out = *log;
       out << std::setprecision(4);
-      out << "Nami run summary: " << projection_->solver().name() << ", " << Dim << "D, " << comm.getSize()
-          << " rank(s)\n";
+      out << "Nami run summary: " << scheme_->name() << ", " << Dim << "D, " << comm.getSize() << " rank(s)\n";
       out << "  particles " << particles_->numGlobal() << ", steps " << totals_.steps << ", simulated time "
           << totals_.simulatedTime << " s, wall time " << totals_.wallSeconds << " s (set-up " << setupSeconds_
           << " s)\n";
@@ -504,7 +481,7 @@ void Simulation<Dim>::reportSummary(const RunSummary& summary, std::ostream* log
       if (domain_->grid().periodicBox().any())
         out << ", wrapped across a periodic face " << domain_->counters().wrapped;
       out << "\n";
-      if (totals_.solverIterations > 0 && projection_->solver().name() == "ISPH")
+      if (totals_.iterativeSolver)
         out << "  pressure solver iterations: mean " << get("mean solver iterations") << ", max "
             << totals_.maxSolverIterations << "\n";
       out << "  output in " << outputDirectory_ << "/";

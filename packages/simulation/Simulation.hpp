@@ -21,7 +21,7 @@
 namespace nami {
 
 template <int Dim>
-class ProjectionStep;
+class Scheme;
 template <int Dim>
 class ProbeRecorder;
 template <int Dim>
@@ -36,6 +36,7 @@ struct RunTotals {
   double particleSteps = 0.0;
   long solverIterations = 0;
   int maxSolverIterations = 0;
+  bool iterativeSolver = false;  ///< some step reported a residual (an iterative solve)
 };
 
 template <int Dim>
@@ -61,8 +62,8 @@ class Simulation {
   double time() const { return time_; }
   long step() const { return step_; }
   const RunTotals& totals() const { return totals_; }
-  /// The time stepper, or null for Scheme/Name = None.
-  ProjectionStep<Dim>* projection() { return projection_.get(); }
+  /// The scheme that steps the run, or null for Scheme/Name = None.
+  Scheme<Dim>* scheme() { return scheme_.get(); }
 
  private:
   void reportParticleBlock(std::ostream& log);
@@ -80,7 +81,7 @@ class Simulation {
   Kernel<Dim> kernel_;
   std::unique_ptr<ParticleSet<Dim>> particles_;
   std::unique_ptr<ParticleDomain<Dim>> domain_;
-  std::unique_ptr<ProjectionStep<Dim>> projection_;
+  std::unique_ptr<Scheme<Dim>> scheme_;
   std::unique_ptr<ProbeRecorder<Dim>> probes_;
   std::unique_ptr<SnapshotWriter<Dim>> snapshots_;
   std::unique_ptr<RunDiagnostics> diagnostics_;
@@ -98,7 +99,6 @@ class Simulation {
   /// This rank's peak RSS when the constructor began: libraries, MPI, the input.
   double startupPeakBytes_ = 0.0;
   RunTotals totals_;
-  double densityRelaxation_ = 0.0;       ///< alpha after the stability guard
   std::vector<std::string> guardNotes_;  ///< the guard's changes and warnings, logged at the start
 };
 

@@ -3,13 +3,9 @@
 #include <cmath>
 #include <sstream>
 
-namespace nami {
+#include "schemes/SchemeRegistry.hpp"
 
-double eisphDensityRelaxationLimit(double smoothingLength, double depth)
-{
-  const double q = M_PI * smoothingLength / (2.0 * depth);
-  return q * q / 4.0;
-}
+namespace nami {
 
 GuardOutcome applyStabilityGuard(const Teuchos::ParameterList& input, const std::string& scheme, double smoothingLength,
                                  double depth, double referenceVelocity)
@@ -17,18 +13,18 @@ GuardOutcome applyStabilityGuard(const Teuchos::ParameterList& input, const std:
   const auto& schemeList = input.sublist("Scheme");
   const auto& timeList = input.sublist("Time");
   const std::string mode = input.sublist("Stability").get<std::string>("Guard");
+  const SchemeTraits& traits = schemeRegistry().find(scheme).traits;
   GuardOutcome out;
   out.densityRelaxation = schemeList.get<double>("Density Relaxation");
   if (mode == "Off") return out;
   const bool limit = mode == "Limit";
 
-  if (scheme == "EISPH" && depth > 0.0) {
-    const double alphaMax = eisphDensityRelaxationLimit(smoothingLength, depth);
+  if (traits.densityRelaxationLimit && depth > 0.0) {
+    const double alphaMax = traits.densityRelaxationLimit(smoothingLength, depth);
     if (out.densityRelaxation > alphaMax) {
       std::ostringstream os;
-      os << "'Nami/Scheme/Density Relaxation' = " << out.densityRelaxation
-         << " exceeds EISPH's long-wave limit (pi h / 2 H)^2 / 4 = " << alphaMax << " for the fluid depth H = " << depth
-         << " m (h = " << smoothingLength << " m)";
+      os << "'Nami/Scheme/Density Relaxation' = " << out.densityRelaxation << " exceeds " << scheme << "'s limit "
+         << alphaMax << " for the fluid depth H = " << depth << " m (h = " << smoothingLength << " m)";
       if (limit) {
         out.densityRelaxation = StabilityLimits::alphaSafety * alphaMax;
         os << "; lowered to " << out.densityRelaxation << " (Stability/Guard = Limit; 'Warn' keeps it)";
@@ -38,15 +34,15 @@ GuardOutcome applyStabilityGuard(const Teuchos::ParameterList& input, const std:
       out.notes.push_back(os.str());
     }
   }
-  if (scheme == "ISPH" && out.densityRelaxation > StabilityLimits::isphDensityRelaxation) {
+  if (out.densityRelaxation > traits.stableDensityRelaxation) {
     std::ostringstream os;
     os << "'Nami/Scheme/Density Relaxation' = " << out.densityRelaxation << " is above "
-       << StabilityLimits::isphDensityRelaxation << ", the largest ISPH alpha found stable (verification case "
+       << traits.stableDensityRelaxation << ", the largest " << scheme << " alpha found stable (verification case "
        << "stability_alpha)";
     out.notes.push_back(os.str());
   }
   const double cfl = timeList.get<double>("CFL Number");
-  const double cflMax = StabilityLimits::cflNumber(scheme);
+  const double cflMax = traits.stableCflNumber;
   const double fixed = timeList.get<double>("Fixed Time Step");
   if (fixed > 0.0) {
     const double dtMax = referenceVelocity > 0.0 ? cflMax * smoothingLength / referenceVelocity : 0.0;

@@ -40,7 +40,7 @@ TEUCHOS_UNIT_TEST(EisphSweep, IsOneJacobiIterationOfTheIsphMatrix)
   auto& domain = sim->domain();
   const auto& comm = *particles.comm();
   const double dt = 1e-3;
-  PressurePoisson<2> rows(sim->projection()->settings().poisson, sim->kernel());
+  PressurePoisson<2> rows(testing::projectionStep(*sim).settings().poisson, sim->kernel());
   rows.prepare(particles, domain.neighbors(), dt, true);
 
   PressureMatrix<2> system;

@@ -56,7 +56,7 @@ TEUCHOS_UNIT_TEST(IsphSolution, SatisfiesItsRowsToTheTolerance)
   auto& particles = sim->particles();
   auto& domain = sim->domain();
   const double dt = 1e-3;
-  PressurePoisson<2> rows(sim->projection()->settings().poisson, sim->kernel());
+  PressurePoisson<2> rows(testing::projectionStep(*sim).settings().poisson, sim->kernel());
   rows.prepare(particles, domain.neighbors(), dt);
   PressureMatrix<2> system;
   system.buildPattern(particles, domain.neighbors());

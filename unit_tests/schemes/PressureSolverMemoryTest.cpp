@@ -34,7 +34,7 @@
 #include "schemes/EisphSolver.hpp"
 #include "schemes/HeapCounter.hpp"
 #include "schemes/IsphSolver.hpp"
-#include "schemes/ProjectionStep.hpp"
+#include "schemes/SchemesTestSupport.hpp"
 #include "simulation/InputSchema.hpp"
 #include "simulation/Simulation.hpp"
 
@@ -79,13 +79,13 @@ Measured measure(const std::string& scheme, Make make)
   };
   {  // Once uncounted, so that what the maps and fields build lazily on first use exists already.
     auto solver = make(input.sublist("Scheme"));
-    PressurePoisson<2> rows(sim.projection()->settings().poisson, sim.kernel());
+    PressurePoisson<2> rows(testing::projectionStep(sim).settings().poisson, sim.kernel());
     solveTwice(*solver, rows);
   }
   Measured m;
   HeapCounter counter;
   auto solver = make(input.sublist("Scheme"));
-  auto rows = std::make_unique<PressurePoisson<2>>(sim.projection()->settings().poisson, sim.kernel());
+  auto rows = std::make_unique<PressurePoisson<2>>(testing::projectionStep(sim).settings().poisson, sim.kernel());
   solveTwice(*solver, *rows);
   const long long live = counter.live(), blocks = counter.blocks();
   m.peak = counter.peak();

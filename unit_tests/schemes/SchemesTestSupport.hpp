@@ -9,11 +9,18 @@
 
 #include <Teuchos_DefaultComm.hpp>
 
-#include "schemes/ProjectionStep.hpp"
+#include "schemes/ProjectionScheme.hpp"
 #include "simulation/InputSchema.hpp"
 #include "simulation/Simulation.hpp"
 
 namespace nami::testing {
+
+/// The projection step of a run of EISPH or ISPH.
+template <int Dim>
+ProjectionStep<Dim>& projectionStep(Simulation<Dim>& sim)
+{
+  return dynamic_cast<ProjectionScheme<Dim>&>(*sim.scheme()).step();
+}
 
 /// The default tank after `steps` steps of `scheme`, ready for the next one;
 /// its output under `folder`_np<ranks>.
@@ -36,7 +43,7 @@ inline std::unique_ptr<Simulation<2>> tankAfterSteps(const std::string& scheme, 
     sim->domain().rebuild();
   else
     sim->domain().updateGhosts({fields::position, fields::velocity, fields::pressure});
-  sim->projection()->computeDensity();
+  projectionStep(*sim).computeDensity();
   return sim;
 }
 

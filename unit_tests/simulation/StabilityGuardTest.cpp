@@ -5,6 +5,7 @@
 
 #include <Teuchos_UnitTestHarness.hpp>
 
+#include "schemes/EisphScheme.hpp"
 #include "simulation/InputSchema.hpp"
 #include "simulation/StabilityGuard.hpp"
 

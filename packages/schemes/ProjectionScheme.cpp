@@ -1,0 +1,86 @@
+#include "schemes/ProjectionScheme.hpp"
+
+#include <Teuchos_CommHelpers.hpp>
+#include <Teuchos_ParameterList.hpp>
+
+#include "input/ParameterSpec.hpp"
+#include "operators/PressureGradient.hpp"
+
+namespace nami {
+
+void declareProjectionParameters(Teuchos::ParameterList& scheme)
+{
+  if (scheme.isParameter("Density Relaxation")) return;
+  addNumber(scheme, "Density Relaxation", 0.0005, 0.0, 1.0,
+            "alpha of the PPE source, seed eq. (9): weight of the density-invariance term (rho0 - rho)/dt^2");
+  addNumber(scheme, "Eta Squared Factor", 0.01, 1e-8, 1.0,
+            "eta^2 = factor * h^2 keeps the denominators of eq. (10) and of the viscosity away from zero");
+  addNumber(scheme, "Surface Density Ratio", 0.95, 0.0, 1.0,
+            "beta: a fluid particle with summation density below beta * rho0 is on the free surface (P = 0)");
+  addBool(scheme, "Clamp Negative Pressure", true,
+          "Set negative fluid pressures to 0 (avoids tensile instability at the free surface)");
+}
+
+template <int Dim>
+ProjectionSettings<Dim> projectionSettings(const SchemeSetup<Dim>& setup)
+{
+  const Teuchos::ParameterList& schemeList = setup.input.sublist("Scheme");
+  const Teuchos::ParameterList& physics = setup.input.sublist("Physics");
+  ProjectionSettings<Dim> ps;
+  ps.poisson.referenceDensity = setup.referenceDensity;
+  ps.poisson.densityRelaxation = schemeList.get<double>("Density Relaxation");
+  ps.poisson.etaSquaredFactor = schemeList.get<double>("Eta Squared Factor");
+  ps.poisson.surfaceDensityRatio = setup.freeSurface ? schemeList.get<double>("Surface Density Ratio") : 0.0;
+  ps.poisson.gravity = setup.gravity;
+  ps.kinematicViscosity = physics.get<double>("Kinematic Viscosity");
+  if (physics.get<std::string>("Turbulence Model") == "Smagorinsky")
+    ps.smagorinskyConstant = physics.get<double>("Smagorinsky Constant");
+  if (physics.get<std::string>("Particle Shifting") == "Fickian") {
+    ps.shifting.coefficient = physics.get<double>("Shifting Coefficient");
+    ps.shifting.speed =
+        physics.get<std::string>("Shifting Speed") == "Particle" ? ShiftingSpeed::Particle : ShiftingSpeed::Fastest;
+  }
+  ps.particleSpacing = setup.particleSpacing;
+  ps.gradientScale = 1.0 / latticeGradientMoment(setup.kernel, setup.particleSpacing);
+  return ps;
+}
+
+namespace {
+int sweepsOf(const Teuchos::ParameterList& schemeList)
+{
+  return schemeList.isType<int>("Sweeps") ? schemeList.get<int>("Sweeps") : 1;
+}
+}  // namespace
+
+template <int Dim>
+ProjectionScheme<Dim>::ProjectionScheme(std::string name, const SchemeSetup<Dim>& setup,
+                                        std::unique_ptr<PressureSolver<Dim>> solver)
+    : name_(std::move(name)),
+      sweeps_(sweepsOf(setup.input.sublist("Scheme"))),
+      step_(setup.particles, setup.domain, setup.kernel, projectionSettings(setup), std::move(solver))
+{
+}
+
+template <int Dim>
+SummaryEntries ProjectionScheme<Dim>::summary() const
+{
+  const auto& comm = *step_.particles().comm();
+  const ShiftReport& shifts = step_.shiftTotals();
+  double largestShift = 0.0;
+  long capped = 0;
+  const long mineCapped = shifts.capped;
+  Teuchos::reduceAll(comm, Teuchos::REDUCE_MAX, shifts.largest, Teuchos::outArg(largestShift));
+  Teuchos::reduceAll(comm, Teuchos::REDUCE_SUM, mineCapped, Teuchos::outArg(capped));
+  const auto& settings = step_.settings();
+  return {{"density relaxation", settings.poisson.densityRelaxation},
+          {"sweeps", static_cast<long>(sweeps_)},
+          {"shifting coefficient", settings.shifting.coefficient},
+          {"largest shift / dx", largestShift / settings.particleSpacing},
+          {"capped shifts", capped}};
+}
+
+template ProjectionSettings<2> projectionSettings<2>(const SchemeSetup<2>&);
+template ProjectionSettings<3> projectionSettings<3>(const SchemeSetup<3>&);
+NAMI_INSTANTIATE_FOR_DIMENSIONS(ProjectionScheme)
+
+}  // namespace nami
