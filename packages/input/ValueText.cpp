@@ -84,6 +84,23 @@ std::optional<Teuchos::Array<double>> parseArray(const std::string& text)
   return values;
 }
 
+// {a, b}: each entry trimmed; an empty entry is refused.
+std::optional<Teuchos::Array<std::string>> parseStringArray(const std::string& text)
+{
+  const std::string t = trimmed(text);
+  if (t.size() < 2 || t.front() != '{' || t.back() != '}') return std::nullopt;
+  const std::string inside = t.substr(1, t.size() - 2);
+  Teuchos::Array<std::string> values;
+  if (trimmed(inside).empty()) return values;
+  std::istringstream entries(inside);
+  for (std::string entry; std::getline(entries, entry, ',');) {
+    if (trimmed(entry).empty()) return std::nullopt;
+    values.push_back(trimmed(entry));
+  }
+  if (inside.back() == ',') return std::nullopt;
+  return values;
+}
+
 }  // namespace
 
 std::string trimmed(const std::string& text)
@@ -149,6 +166,8 @@ std::optional<Teuchos::any> parseValue(const std::string& text, const std::strin
     return Teuchos::any(trimmed(text));
   } else if (typeName == "Array(double)") {
     if (const auto value = parseArray(text)) return Teuchos::any(*value);
+  } else if (typeName == "Array(string)") {
+    if (const auto value = parseStringArray(text)) return Teuchos::any(*value);
   }
   return std::nullopt;
 }

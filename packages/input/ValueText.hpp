@@ -27,7 +27,8 @@ std::string acceptedText(const Teuchos::ParameterEntry& validEntry);
 
 /// Reads `text` (surrounding blanks ignored) as a value of the Teuchos XML type
 /// `typeName`: double, int, bool (true/false/yes/no/1/0, any case, as Teuchos'
-/// XML reader), string, Array(double) as {x,y,z} with finite entries. Nothing
+/// XML reader), string, Array(double) as {x,y,z} with finite entries,
+/// Array(string) as {a, b} (entries trimmed, none empty). Nothing
 /// if the text is not such a value or the type is another one.
 std::optional<Teuchos::any> parseValue(const std::string& text, const std::string& typeName);
 

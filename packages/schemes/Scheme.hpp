@@ -24,8 +24,8 @@ class ParameterList;
 
 namespace nami {
 
-/// What a scheme is built from. The particles hold position, kind and mass;
-/// the scheme adds the fields it needs. `input` is the whole validated deck
+/// What a scheme is built from. The particles hold position, kind, mass,
+/// velocity, pressure and density; the scheme adds any other field it needs. `input` is the whole validated deck
 /// (its Scheme sublist after the stability guard); it lives only while the
 /// factory runs, so a scheme copies what it keeps.
 template <int Dim>

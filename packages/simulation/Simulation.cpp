@@ -122,6 +122,10 @@ Simulation<Dim>::Simulation(const Teuchos::RCP<const Teuchos::Comm<int>>& comm, 
     // The scheme sees the deck with the guard's alpha.
     Teuchos::ParameterList guarded = input_;
     guarded.sublist("Scheme").set("Density Relaxation", guard.densityRelaxation);
+    // The fields the shared parts read (initial condition, probes, blow-up check, output), whatever the scheme.
+    particles_->addField(fields::velocity, Dim);
+    particles_->addField(fields::pressure);
+    particles_->addField(fields::density);
     const SchemeSetup<Dim> setup{
         *particles_, *domain_, kernel_, guarded, rho0, gravity, particleSpacing(input_.sublist("Scene")), !closedBox};
     scheme_ = schemeRegistry().make<Dim>(schemeName(schemeList), setup);

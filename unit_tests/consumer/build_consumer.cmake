@@ -1,15 +1,20 @@
-# cmake -P build_consumer.cmake: proves that a project outside the tree can
-# find_package(Nami) from an install and link against it.
+# cmake -P build_consumer.cmake: proves that a scheme written outside the
+# tree runs through the installed driver from a deck.
 #   1. installs the (already built) Nami build tree into a fresh prefix,
-#   2. configures and builds unit_tests/consumer/project against that prefix,
-#   3. runs the consumer's executable under mpiexec.
+#   2. configures and builds unit_tests/consumer/project (a library that
+#      registers the scheme "Relaxed Jacobi") against that prefix,
+#   3. runs the installed `nami` on the project's still-tank deck under
+#      mpiexec, once with that scheme (loaded by Run/Scheme Libraries) and
+#      once with ISPH,
+#   4. compares the two runs' pressure sensors (compare_with_isph.py).
 # Nothing here builds Nami itself: cmake --install fails if the build is stale
 # or incomplete, and so does this script.
 #
 # Variables (-D): NAMI_BINARY_DIR, CONSUMER_SOURCE_DIR, WORK_DIR, GENERATOR,
 # CXX_COMPILER, BUILD_TYPE, MPIEXEC, MPIEXEC_NUMPROC_FLAG, MPIEXEC_FLAGS
-# (space separated), NP.
-foreach(var NAMI_BINARY_DIR CONSUMER_SOURCE_DIR WORK_DIR GENERATOR CXX_COMPILER MPIEXEC NP)
+# (space separated), NP, PYTHON, TOLERANCE (of p/(rho g H), see
+# compare_with_isph.py).
+foreach(var NAMI_BINARY_DIR CONSUMER_SOURCE_DIR WORK_DIR GENERATOR CXX_COMPILER MPIEXEC NP PYTHON TOLERANCE)
   if(NOT DEFINED ${var} OR "${${var}}" STREQUAL "")
     message(FATAL_ERROR "build_consumer.cmake: -D${var}=... is required")
   endif()
@@ -65,4 +70,16 @@ endif()
 message(STATUS "[consumer] found Nami at ${nami_dir}")
 
 step(build ${CMAKE_COMMAND} --build ${build})
-step(run ${MPIEXEC} ${MPIEXEC_NUMPROC_FLAG} ${NP} ${mpi_flags} ${build}/my_scheme)
+set(library ${build}/libnami_relaxed_jacobi.so)
+if(NOT EXISTS ${library})
+  message(FATAL_ERROR "[consumer] the build made no ${library}")
+endif()
+set(nami ${prefix}/bin/nami)
+set(deck ${CONSUMER_SOURCE_DIR}/hydrostatic_tank.xml)
+step(run-relaxed-jacobi ${MPIEXEC} ${MPIEXEC_NUMPROC_FLAG} ${NP} ${mpi_flags} ${nami} ${deck}
+  "--set=Run/Scheme Libraries={${library}}" "--set=Scheme/Name=Relaxed Jacobi"
+  "--set=Output/Directory=${WORK_DIR}/relaxed_jacobi")
+step(run-isph ${MPIEXEC} ${MPIEXEC_NUMPROC_FLAG} ${NP} ${mpi_flags} ${nami} ${deck}
+  "--set=Scheme/Name=ISPH" "--set=Output/Directory=${WORK_DIR}/isph")
+step(compare ${PYTHON} ${CONSUMER_SOURCE_DIR}/compare_with_isph.py ${WORK_DIR}/relaxed_jacobi ${WORK_DIR}/isph
+  ${TOLERANCE})
