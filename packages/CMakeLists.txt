@@ -1,4 +1,4 @@
-# Dependency order: input <- core <- partition <- neighbors <- scene, operators <- simulation.
+# Dependency order: input <- core <- partition <- neighbors <- scene, operators <- schemes <- wcsph <- simulation.
 add_subdirectory(input)
 add_subdirectory(core)
 add_subdirectory(partition)
@@ -8,4 +8,5 @@ add_subdirectory(operators)
 add_subdirectory(io)
 add_subdirectory(probes)
 add_subdirectory(schemes)
+add_subdirectory(wcsph)
 add_subdirectory(simulation)

@@ -37,6 +37,7 @@ struct SchemeSetup {
   double referenceDensity = 1000.0;  ///< rho0 (Scene/Reference Density)
   Point<Dim> gravity{};              ///< Physics/Gravity
   double particleSpacing = 0.0;      ///< dx of the scene
+  double referenceHeight = 0.0;      ///< H: Probes/Reference Height, else the initial fluid height
   bool freeSurface = true;           ///< false in a closed box (no free surface can form)
 };
 

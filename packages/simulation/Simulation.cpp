@@ -127,7 +127,8 @@ Simulation<Dim>::Simulation(const Teuchos::RCP<const Teuchos::Comm<int>>& comm, 
     particles_->addField(fields::pressure);
     particles_->addField(fields::density);
     const SchemeSetup<Dim> setup{
-        *particles_, *domain_, kernel_, guarded, rho0, gravity, particleSpacing(input_.sublist("Scene")), !closedBox};
+        *particles_,      *domain_,  kernel_, guarded, rho0, gravity, particleSpacing(input_.sublist("Scene")),
+        referenceHeight_, !closedBox};
     scheme_ = schemeRegistry().make<Dim>(schemeName(schemeList), setup);
     if (restarted_) {
       scheme_->resume();  // the checkpoint holds the pressure (boundary rows included) and nu_t

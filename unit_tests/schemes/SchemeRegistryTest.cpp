@@ -68,10 +68,11 @@ const SchemeRegistration still(stillEntry());
 TEUCHOS_UNIT_TEST(SchemeRegistry, BuiltInSchemesAreRegistered)
 {
   const auto names = schemeRegistry().names();
-  TEST_EQUALITY(names.size(), 3u);
+  TEST_EQUALITY(names.size(), 4u);
   TEST_EQUALITY(names[0], "EISPH");
   TEST_EQUALITY(names[1], "ISPH");
   TEST_EQUALITY(names[2], "Still");
+  TEST_EQUALITY(names[3], "WCSPH");
   TEST_EQUALITY(schemeRegistry().find("EISPH").origin, "built in");
   TEST_NOTHROW(checkSchemeRegistrations());
 }
@@ -79,21 +80,21 @@ TEUCHOS_UNIT_TEST(SchemeRegistry, BuiltInSchemesAreRegistered)
 TEUCHOS_UNIT_TEST(SchemeRegistry, UnknownNameListsTheRegisteredOnes)
 {
   try {
-    schemeRegistry().find("WCSPH");
+    schemeRegistry().find("SPHysics");
     TEST_ASSERT(false);
   } catch (const InputError& e) {
     const std::string what = e.what();
-    TEST_ASSERT(what.find("'Nami/Scheme/Name' = 'WCSPH'") != std::string::npos);
-    TEST_ASSERT(what.find("accepted: EISPH, ISPH, Still") != std::string::npos);
+    TEST_ASSERT(what.find("'Nami/Scheme/Name' = 'SPHysics'") != std::string::npos);
+    TEST_ASSERT(what.find("accepted: EISPH, ISPH, Still, WCSPH") != std::string::npos);
   }
   // The schema refuses it the same way, before anything is built.
   Teuchos::ParameterList input("Nami");
-  input.sublist("Scheme").set("Name", std::string("WCSPH"));
+  input.sublist("Scheme").set("Name", std::string("SPHysics"));
   try {
     validateRunInput(input);
     TEST_ASSERT(false);
   } catch (const InputError& e) {
-    TEST_ASSERT(std::string(e.what()).find("'EISPH', 'ISPH', 'Still', 'None'") != std::string::npos);
+    TEST_ASSERT(std::string(e.what()).find("'EISPH', 'ISPH', 'Still', 'WCSPH', 'None'") != std::string::npos);
   }
 }
 

@@ -33,12 +33,17 @@ set(hydrostatic_common --set "Time/End Time=1.0" --set "Scene/Particle Spacing=0
 set(hydrostatic_eisph_options --set "Scheme/Density Relaxation=0.0005" --set "Scheme/Sweeps=1")
 set(hydrostatic_isph_options --set "Scheme/Density Relaxation=0.002"
     --set "Scheme/Linear Solver/Convergence Tolerance=1e-8")
-foreach(scheme EISPH ISPH)
+# WCSPH runs with its DualSPHysics defaults (wcsph/WcsphRegistration.cpp).
+set(hydrostatic_wcsph_options)
+foreach(scheme EISPH ISPH WCSPH)
   string(TOLOWER ${scheme} s)
   nami_scheme_run(hydrostatic_${s} hydrostatic_2d.xml ${scheme} ${hydrostatic_common} ${hydrostatic_${s}_options})
   add_test(NAME acceptance_hydrostatic_${s}
     COMMAND ${NAMI_SYSTEM_PYTHON} ${here}/check_hydrostatic.py ${runs}/hydrostatic_${s} 0.3)
   set_tests_properties(acceptance_hydrostatic_${s} PROPERTIES FIXTURES_REQUIRED hydrostatic_${s} LABELS acceptance)
+endforeach()
+foreach(scheme EISPH ISPH)
+  string(TOLOWER ${scheme} s)
   nami_scheme_run(dam_break_${s} dam_break_2d.xml ${scheme} --set "Output/Snapshot Interval=0")
 endforeach()
 
@@ -56,9 +61,14 @@ add_test(NAME acceptance_dam_break_vs_experiment
 set_tests_properties(acceptance_dam_break_vs_experiment PROPERTIES
   FIXTURES_REQUIRED "dam_break_eisph;dam_break_isph" LABELS acceptance)
 add_test(NAME acceptance_eisph_rank_independence
-  COMMAND ${here}/eisph_rank_independence.sh $<TARGET_FILE:nami> ${inputs}/dam_break_2d.xml ${runs}/ranks
+  COMMAND ${here}/rank_independence.sh $<TARGET_FILE:nami> ${inputs}/dam_break_2d.xml ${runs}/ranks EISPH
           ${MPIEXEC_EXECUTABLE} ${NAMI_MPIEXEC_FLAGS})
 set_tests_properties(acceptance_eisph_rank_independence PROPERTIES PROCESSORS 3 LABELS acceptance TIMEOUT 900)
+# WCSPH has no turbulence model: the deck's Smagorinsky is switched off.
+add_test(NAME acceptance_wcsph_rank_independence
+  COMMAND ${here}/rank_independence.sh $<TARGET_FILE:nami> ${inputs}/dam_break_2d.xml ${runs}/wcsph_ranks WCSPH
+          ${MPIEXEC_EXECUTABLE} ${NAMI_MPIEXEC_FLAGS} -- --set "Physics/Turbulence Model=None")
+set_tests_properties(acceptance_wcsph_rank_independence PROPERTIES PROCESSORS 3 LABELS acceptance TIMEOUT 900)
 
 add_test(NAME acceptance_restart_continues
   COMMAND ${here}/restart_continues.sh $<TARGET_FILE:nami> ${inputs}/dam_break_2d.xml ${runs}/restart

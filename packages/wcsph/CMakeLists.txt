@@ -1,0 +1,3 @@
+nami_add_package(wcsph
+  SOURCES WcsphScheme.cpp WcsphRegistration.cpp
+  DEPENDS Nami::schemes)

@@ -1,0 +1,24 @@
+#!/usr/bin/env bash
+# An explicit scheme (EISPH, WCSPH) gives the same sensor and gauge series, to
+# the bit, at 1, 2 and 3 ranks: 1200 steps of the deck.
+#   rank_independence.sh NAMI DECK WORKDIR SCHEME MPIEXEC [MPI FLAGS...] [-- NAMI OPTIONS...]
+set -eu
+nami=$1 deck=$2 work=$3 scheme=$4 mpiexec=$5
+shift 5
+mpi_flags=() options=()
+while [ $# -gt 0 ] && [ "$1" != -- ]; do mpi_flags+=("$1"); shift; done
+[ $# -gt 0 ] && shift
+options=("$@")
+rm -rf "$work" && mkdir -p "$work"
+for np in 1 2 3; do
+  "$mpiexec" -np $np "${mpi_flags[@]}" "$nami" "$deck" --set "Scheme/Name=$scheme" \
+    --set "Time/Maximum Steps=1200" --set "Output/Snapshot Interval=0" --set "Output/Directory=$work/np$np" \
+    "${options[@]}" > "$work/np$np.log"
+done
+for np in 2 3; do
+  for f in pressure_sensors.csv water_levels.csv; do
+    cmp "$work/np1/$f" "$work/np$np/$f" || { echo "FAIL: $scheme: $f differs between 1 and $np ranks"; exit 1; }
+  done
+done
+echo "$scheme: rows: $(wc -l < "$work/np1/pressure_sensors.csv"); identical at 1, 2 and 3 ranks"
+echo PASS
