@@ -56,6 +56,8 @@ def discover(selected=None):
 
 
 def dt_rule(run):
+    if run.scheme == "WCSPH":
+        return f"acoustic CFL {run.set.get('Scheme/Acoustic CFL Number', '0.2 (default)')}"
     fixed = run.set.get("Time/Fixed Time Step")
     if fixed and float(fixed) > 0:
         return f"fixed dt {fixed}"

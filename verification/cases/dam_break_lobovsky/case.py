@@ -42,6 +42,11 @@ def runs():
         for scheme in ("ISPH", "EISPH"):  # ISPH first: EISPH's metrics compare with it
             out.append(Run(scheme=scheme, spacing=dx, quick=(dx == QUICK), set={"Output/Snapshot Interval": "0"}))
     out.append(Run(scheme="EISPH", sweeps=3, spacing=QUICK, set={"Output/Snapshot Interval": "0"}))
+    # WCSPH as DualSPHysics runs this case (artificial viscosity, no SPS model, which WCSPH lacks);
+    # H/dx = 80 would take about 40 min here (7 times EISPH's steps).
+    for dx in SPACINGS[:2]:
+        out.append(Run(scheme="WCSPH", spacing=dx,
+                       set={"Output/Snapshot Interval": "0", "Physics/Turbulence Model": "None"}))
     return out
 
 
@@ -126,6 +131,9 @@ BOUNDS = {"s1_impact_error": 0.05, "s1_plateau_error": 0.25, "gauge_rms": 0.12, 
           "vs_isph_s1_plateau": 0.10}
 
 
+COLOURS = {"EISPH": "tab:blue", "ISPH": "tab:red", "WCSPH": "tab:green"}
+
+
 def finest(rows, label):
     done = [r for r in rows if r["scheme"] == label and r["status"] == "completed"]
     return max(done, key=lambda r: 1.0 / r["spacing"]) if done else None
@@ -136,7 +144,7 @@ def figures(rows, fig_dir):
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
     out = []
-    picks = [(label, finest(rows, label)) for label in ("EISPH", "ISPH")]
+    picks = [(label, finest(rows, label)) for label in ("EISPH", "ISPH", "WCSPH")]
     picks = [(l, r) for l, r in picks if r]
     if not picks:
         return out
@@ -146,8 +154,7 @@ def figures(rows, fig_dir):
         ax.plot(te, pe, color="0.6", lw=0.6, label="experiment")
         for label, r in picks:
             t, p = load(r["out_dir"])
-            ax.plot(t, p[:, k], lw=1.0, label=f"{label} dx {r['spacing']:.3g}",
-                    color="tab:blue" if label == "EISPH" else "tab:red")
+            ax.plot(t, p[:, k], lw=1.0, label=f"{label} dx {r['spacing']:.3g}", color=COLOURS[label])
         ax.set_title(f"sensor {k + 1}", fontsize=9)
         ax.set_xlim(1.5, 7.2)
         ax.set_ylabel("p / (rho g H)")
@@ -158,7 +165,7 @@ def figures(rows, fig_dir):
     fig.tight_layout()
     fig.savefig(os.path.join(fig_dir, "lobovsky_sensors.png"), dpi=110)
     plt.close(fig)
-    out.append(("lobovsky_sensors.png", "Lobovsky sensors 1-4: EISPH, ISPH (finest spacing each) and the experiment. "
+    out.append(("lobovsky_sensors.png", "Lobovsky sensors 1-4: EISPH, ISPH, WCSPH (finest spacing each) and the experiment. "
                 "`run_suite.py --build build --cases dam_break_lobovsky`"))
     fig, axes = plt.subplots(2, 2, figsize=(10, 6.5), sharex=True)
     for k, ax in enumerate(axes.flat):
@@ -168,7 +175,7 @@ def figures(rows, fig_dir):
         for label, r in picks:
             names, g = series(r["out_dir"], "water_levels")
             ax.plot(g[:, 1], g[:, names.index(f"H{k + 1}[h/H]")], lw=1.0, label=f"{label} dx {r['spacing']:.3g}",
-                    color="tab:blue" if label == "EISPH" else "tab:red")
+                    color=COLOURS[label])
         ax.set_title(f"gauge H{k + 1}", fontsize=9)
         ax.set_xlim(0, 7.2)
         ax.set_ylabel("h / H")
@@ -179,6 +186,6 @@ def figures(rows, fig_dir):
     fig.tight_layout()
     fig.savefig(os.path.join(fig_dir, "lobovsky_gauges.png"), dpi=110)
     plt.close(fig)
-    out.append(("lobovsky_gauges.png", "Lobovsky gauges H1-H4: EISPH, ISPH (finest spacing each) and the experiment. "
+    out.append(("lobovsky_gauges.png", "Lobovsky gauges H1-H4: EISPH, ISPH, WCSPH (finest spacing each) and the experiment. "
                 "`run_suite.py --build build --cases dam_break_lobovsky`"))
     return out

@@ -27,6 +27,9 @@ H, RHO0, G = 0.3, 1000.0, 9.81
 def runs():
     full = [Run(scheme=s, spacing=dx, set={"Time/End Time": "2.0", "Output/Snapshot Interval": "0.5"})
             for s in ("EISPH", "ISPH") for dx in (0.015, 0.0075, 0.00375)]
+    # WCSPH takes 7 times EISPH's steps (acoustic limit): H/dx = 80 would take 40 min here.
+    full += [Run(scheme="WCSPH", spacing=dx, set={"Time/End Time": "2.0", "Output/Snapshot Interval": "0.5"})
+             for dx in (0.015, 0.0075)]
     quick = [Run(scheme=s, spacing=0.0075, quick=True, tag="t1",
                  set={"Time/End Time": "1.0", "Output/Snapshot Interval": "0.5"}) for s in ("EISPH", "ISPH")]
     return quick + full
