@@ -30,7 +30,7 @@ class ProjectionScheme : public Scheme<Dim> {
 
   std::string name() const override { return name_; }
   void initialize() override { step_.initialize(); }
-  void resume() override { step_.resume(); }
+  void resume(const SchemeScalars&) override { step_.resume(); }
   StepReport advance(double dt) override { return step_.advance(dt); }
   double largestEddyViscosity() const override { return step_.largestEddyViscosity(); }
   std::size_t bytes() const override { return step_.pressureBytes(); }

@@ -9,6 +9,7 @@
 //   while (...) scheme->advance(dt);   // t^n -> t^n + dt
 #include <cstddef>
 #include <limits>
+#include <map>
 #include <string>
 #include <utility>
 #include <variant>
@@ -49,6 +50,8 @@ struct StepReport {
 
 /// Entries a scheme adds to summary.json (RunSummary's value types).
 using SummaryEntries = std::vector<std::pair<std::string, std::variant<double, long, std::string>>>;
+/// Scalars of a scheme's state beyond its particle fields, kept in a checkpoint.
+using SchemeScalars = std::map<std::string, double>;
 
 template <int Dim>
 class Scheme {
@@ -59,8 +62,12 @@ class Scheme {
   /// Before the first step of a fresh run, once velocity and pressure hold
   /// the initial condition (ghosts fresh).
   virtual void initialize() = 0;
-  /// After a restart: the fields are the checkpoint's.
-  virtual void resume() = 0;
+  /// After a restart: the fields are the checkpoint's, `scalars` what
+  /// checkpointScalars() returned when it was written.
+  virtual void resume(const SchemeScalars& scalars) = 0;
+  /// What a checkpoint must keep beyond the particle fields for a restart
+  /// to continue as the run would have (to the bit for EISPH and WCSPH).
+  virtual SchemeScalars checkpointScalars() const { return {}; }
   /// Advances the particles from t^n to t^n + dt. Collective.
   virtual StepReport advance(double dt) = 0;
   /// A bound on dt of the scheme's own (e.g. an acoustic CFL), beside

@@ -65,6 +65,7 @@ double length(const std::array<double, N>& p)
 
 constexpr double fluidKind = static_cast<double>(ParticleKind::Fluid);
 const char* checkpointFile = "checkpoint.h5";
+const std::string schemeScalarPrefix = "scheme: ";
 }  // namespace
 
 template <int Dim>
@@ -131,7 +132,10 @@ Simulation<Dim>::Simulation(const Teuchos::RCP<const Teuchos::Comm<int>>& comm, 
         referenceHeight_, !closedBox};
     scheme_ = schemeRegistry().make<Dim>(schemeName(schemeList), setup);
     if (restarted_) {
-      scheme_->resume();  // the checkpoint holds the pressure (boundary rows included) and nu_t
+      SchemeScalars scalars;  // the scheme's, kept as "scheme: NAME"
+      for (const auto& [key, value] : state.scalars)
+        if (key.rfind(schemeScalarPrefix, 0) == 0) scalars[key.substr(schemeScalarPrefix.size())] = value;
+      scheme_->resume(scalars);  // the checkpoint holds the pressure (boundary rows included) and nu_t
     } else {
       if (sceneList.get<std::string>("Initial Pressure") == "Hydrostatic") setHydrostaticPressure(g);
       setInitialFlow(*particles_, sceneList);
@@ -246,6 +250,7 @@ void Simulation<Dim>::writeCheckpoint()
   state.scalars["reference height"] = referenceHeight_;
   state.scalars["reference velocity"] = referenceVelocity_;
   state.scalars["next snapshot"] = nextSnapshot_;
+  for (const auto& [key, value] : scheme_->checkpointScalars()) state.scalars[schemeScalarPrefix + key] = value;
   state.provenance = restartProvenance(input_, kernel_);
   nami::writeCheckpoint(outputDirectory_ + "/" + checkpointFile, *particles_, state);
   // A restart begins with a fresh neighbour list; so does the run itself, so

@@ -70,8 +70,21 @@ void WcsphScheme<Dim>::initialize()
 }
 
 template <int Dim>
-void WcsphScheme<Dim>::resume()
+SchemeScalars WcsphScheme<Dim>::checkpointScalars() const
 {
+  double all[2] = {0.0, 0.0};
+  const double mine[2] = {largestAcceleration_, largestSpeed_};
+  Teuchos::reduceAll(*particles_.comm(), Teuchos::REDUCE_MAX, 2, mine, all);
+  return {{"steps", static_cast<double>(steps_)}, {"largest acceleration", all[0]}, {"largest speed", all[1]}};
+}
+
+template <int Dim>
+void WcsphScheme<Dim>::resume(const SchemeScalars& scalars)
+{
+  // Every rank continues with the global maxima: timeStepLimit() reduces them again to the same values.
+  steps_ = static_cast<long>(scalars.at("steps"));
+  largestAcceleration_ = scalars.at("largest acceleration");
+  largestSpeed_ = scalars.at("largest speed");
   // The checkpoint holds both sequences; the pressure of the walls follows.
   domain_.updateGhosts({fields::position, fields::velocity, fields::density});
   applyEquationOfState();

@@ -50,7 +50,9 @@ class WcsphScheme : public Scheme<Dim> {
 
   std::string name() const override { return "WCSPH"; }
   void initialize() override;
-  void resume() override;
+  void resume(const SchemeScalars& scalars) override;
+  /// The step count (for the Euler steps) and the last step's largest acceleration and speed (for dt).
+  SchemeScalars checkpointScalars() const override;
   StepReport advance(double dt) override;
   /// Collective: CFL min(sqrt(h / |a|_max), h / (c0 + |u|_max)) from the last step.
   double timeStepLimit() const override;

@@ -31,7 +31,7 @@ class StillScheme : public Scheme<Dim> {
  public:
   std::string name() const override { return "Still"; }
   void initialize() override { ++calls.initialized; }
-  void resume() override {}
+  void resume(const SchemeScalars&) override {}
   StepReport advance(double) override
   {
     ++calls.advanced;

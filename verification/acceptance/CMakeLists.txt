@@ -74,6 +74,13 @@ add_test(NAME acceptance_restart_continues
   COMMAND ${here}/restart_continues.sh $<TARGET_FILE:nami> ${inputs}/dam_break_2d.xml ${runs}/restart
           ${MPIEXEC_EXECUTABLE} ${NAMI_MPIEXEC_FLAGS})
 set_tests_properties(acceptance_restart_continues PROPERTIES PROCESSORS 3 LABELS acceptance TIMEOUT 900)
+# WCSPH's Verlet sequence (the previous step's fields) and its time-step state come back from the checkpoint;
+# the restart at step 800 falls between two of its Euler steps (every 40) only with the Euler interval 30.
+add_test(NAME acceptance_wcsph_restart_continues
+  COMMAND ${here}/restart_continues.sh $<TARGET_FILE:nami> ${inputs}/dam_break_2d.xml ${runs}/wcsph_restart
+          ${MPIEXEC_EXECUTABLE} ${NAMI_MPIEXEC_FLAGS} -- --set Scheme/Name=WCSPH
+          --set "Physics/Turbulence Model=None" --set "Scheme/Verlet Euler Interval=30")
+set_tests_properties(acceptance_wcsph_restart_continues PROPERTIES PROCESSORS 3 LABELS acceptance TIMEOUT 900)
 
 add_test(NAME acceptance_isph_rank_agreement
   COMMAND ${here}/isph_rank_agreement.sh $<TARGET_FILE:nami> ${inputs}/dam_break_2d.xml ${runs}/isph_ranks

@@ -1,18 +1,21 @@
 #!/usr/bin/env bash
 # A run restarted from a checkpoint, on another rank count, continues to the
-# same sensor series as the uninterrupted run (EISPH: to the bit).
-#   restart_continues.sh NAMI DECK WORKDIR MPIEXEC [MPI FLAGS...]
+# same sensor series as the uninterrupted run (EISPH and WCSPH: to the bit).
+#   restart_continues.sh NAMI DECK WORKDIR MPIEXEC [MPI FLAGS...] [-- NAMI OPTIONS...]
 set -eu
 nami=$1 deck=$2 work=$3 mpiexec=$4
 shift 4
+mpi_flags=()
+while [ $# -gt 0 ] && [ "$1" != -- ]; do mpi_flags+=("$1"); shift; done
+[ $# -gt 0 ] && shift
 rm -rf "$work" && mkdir -p "$work"
-common=(--set "Output/Snapshot Interval=0" --set "Output/Checkpoint Interval=800")
+common=(--set "Output/Snapshot Interval=0" --set "Output/Checkpoint Interval=800" "$@")
 # Uninterrupted: 1200 steps on 2 ranks, a checkpoint at step 800.
-"$mpiexec" -np 2 "$@" "$nami" "$deck" "${common[@]}" --set "Time/Maximum Steps=1200" \
+"$mpiexec" -np 2 "${mpi_flags[@]}" "$nami" "$deck" "${common[@]}" --set "Time/Maximum Steps=1200" \
   --set "Output/Directory=$work/whole" > "$work/whole.log"
 # Interrupted: the same output as it stood, restarted at step 800 on 3 ranks for 400 steps.
 cp -r "$work/whole" "$work/restarted"
-"$mpiexec" -np 3 "$@" "$nami" "$deck" "${common[@]}" --set "Time/Maximum Steps=400" \
+"$mpiexec" -np 3 "${mpi_flags[@]}" "$nami" "$deck" "${common[@]}" --set "Time/Maximum Steps=400" \
   --set "Output/Directory=$work/restarted" --restart "$work/restarted/checkpoint.h5" > "$work/restarted.log"
 for f in pressure_sensors.csv water_levels.csv; do
   cmp "$work/whole/$f" "$work/restarted/$f" || { echo "FAIL: $f differs after the restart"; exit 1; }
