@@ -62,22 +62,27 @@ void ParticleDomain<Dim>::migrate()
 {
   auto result = [&] {
     Teuchos::TimeMonitor timer(*Teuchos::TimeMonitor::getNewTimer("Nami: rebuild: plan"));
-    return planRedistribution(particles_, grid_, owner_);
+    return planRedistribution(particles_, grid_, owner_, settings_.outflow);
   }();
   {
     Teuchos::TimeMonitor timer(*Teuchos::TimeMonitor::getNewTimer("Nami: rebuild: migrate + ghosts"));
     particles_.redistribute(result.plan);
   }
-  lastRemoved_ = std::move(result.removedIds);
-  GlobalId removed = 0;
-  Teuchos::reduceAll(*particles_.comm(), Teuchos::REDUCE_SUM, result.removedLocal, Teuchos::outArg(removed));
-  counters_.removed += removed;
+  lastRemoved_.insert(lastRemoved_.end(), result.removedIds.begin(), result.removedIds.end());
+  lastDeleted_.insert(lastDeleted_.end(), result.deletedIds.begin(), result.deletedIds.end());
+  const GlobalId mine[2] = {result.removedLocal, result.deletedLocal};
+  GlobalId all[2] = {0, 0};
+  Teuchos::reduceAll(*particles_.comm(), Teuchos::REDUCE_SUM, 2, mine, all);
+  counters_.removed += all[0];
+  counters_.deleted += all[1];
 }
 
 template <int Dim>
 void ParticleDomain<Dim>::rebuild()
 {
   wrapPositions();
+  lastRemoved_.clear();
+  lastDeleted_.clear();
   if (owner_.empty()) repartition();
   migrate();
   if (particles_.comm()->getSize() > 1 && imbalance() > settings_.imbalanceThreshold) {
@@ -104,6 +109,12 @@ bool ParticleDomain<Dim>::needsRebuild() const
   const ConstFieldView x = particles_.field(fields::position);
   const double limit2 = 0.25 * settings_.skin * settings_.skin;
   int moved = 0;
+  if (settings_.outflow) {
+    const ConstFieldView kind = particles_.field(fields::kind);
+    const OutflowPlane& plane = *settings_.outflow;
+    for (int i = 0; i < particles_.numOwned() && !moved; ++i)
+      moved = kind(i) == static_cast<double>(ParticleKind::Fluid) && plane.beyond(x(i, plane.axis));
+  }
   for (int i = 0; i < particles_.numOwned() && !moved; ++i) {
     double d2 = 0.0;
     for (int a = 0; a < Dim; ++a) {

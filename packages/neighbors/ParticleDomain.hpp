@@ -12,12 +12,14 @@
 // box at the next rebuild instead of being removed; in between it may stand
 // up to skin/2 outside, which the nearest-image displacement of the pair
 // loops does not notice.
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "core/CellGrid.hpp"
 #include "core/ParticleSet.hpp"
 #include "neighbors/NeighborList.hpp"
+#include "neighbors/OutflowPlane.hpp"
 #include "partition/CellPartitioner.hpp"
 
 namespace nami {
@@ -34,6 +36,8 @@ struct DomainSettings {
   /// Work of a wall or dummy particle relative to a fluid one, in the partition's
   /// cell weights and in imbalance(); 1 balances particle counts.
   double boundaryWeight = 1.0;
+  /// Fluid particles beyond it are deleted at the next rebuild (Boundaries/Outflow).
+  std::optional<OutflowPlane> outflow;
 };
 
 struct RebuildCounters {
@@ -41,6 +45,7 @@ struct RebuildCounters {
   int repartitions = 0;
   GlobalId removed = 0;  ///< particles that left the domain box, over all ranks
   GlobalId wrapped = 0;  ///< particles brought back across a periodic face, over all ranks
+  GlobalId deleted = 0;  ///< fluid particles deleted beyond the outflow plane, over all ranks
 };
 
 template <int Dim>
@@ -50,7 +55,8 @@ class ParticleDomain {
 
   /// Collective: repartitions if needed, migrates, rebuilds ghosts and the list.
   void rebuild();
-  /// Collective: true when some particle moved more than skin/2 since the last rebuild.
+  /// Collective: true when some particle moved more than skin/2 since the
+  /// last rebuild, or a fluid particle stands beyond the outflow plane.
   bool needsRebuild() const;
   void updateGhosts(const std::vector<std::string>& names) { particles_.updateGhosts(names); }
 
@@ -61,6 +67,8 @@ class ParticleDomain {
   const RebuildCounters& counters() const { return counters_; }
   /// IDs this rank removed at the last rebuild (left the domain box).
   const std::vector<GlobalId>& lastRemoved() const { return lastRemoved_; }
+  /// IDs this rank deleted beyond the outflow plane at the last rebuild.
+  const std::vector<GlobalId>& lastDeleted() const { return lastDeleted_; }
   /// max/mean of owned work over ranks (collective): particles weighted by kind.
   double imbalance() const;
 
@@ -77,6 +85,7 @@ class ParticleDomain {
   NeighborList<Dim> list_;
   std::vector<double> positionsAtRebuild_;
   std::vector<GlobalId> lastRemoved_;
+  std::vector<GlobalId> lastDeleted_;
   RebuildCounters counters_;
 };
 

@@ -42,12 +42,14 @@ std::vector<Record> exchangeRecords(const std::vector<std::vector<Record>>& outg
 
 template <int Dim>
 RedistributionResult<Dim> planRedistribution(const ParticleSet<Dim>& particles, const CellGrid<Dim>& grid,
-                                             const std::vector<int>& cellOwner)
+                                             const std::vector<int>& cellOwner,
+                                             const std::optional<OutflowPlane>& outflow)
 {
   const auto& comm = *particles.comm();
   const int me = comm.getRank();
   const int size = comm.getSize();
   const ConstFieldView x = particles.field(fields::position);
+  const ConstFieldView kind = particles.field(fields::kind);
 
   RedistributionResult<Dim> result;
   std::vector<std::vector<Record>> outgoing(size);
@@ -58,6 +60,11 @@ RedistributionResult<Dim> planRedistribution(const ParticleSet<Dim>& particles, 
     if (!grid.contains(p)) {  // also catches NaN coordinates
       ++result.removedLocal;
       result.removedIds.push_back(particles.id(i));
+      continue;
+    }
+    if (outflow && kind(i) == static_cast<double>(ParticleKind::Fluid) && outflow->beyond(p[outflow->axis])) {
+      ++result.deletedLocal;
+      result.deletedIds.push_back(particles.id(i));
       continue;
     }
     const auto cell = grid.cellOf(p);
@@ -94,8 +101,8 @@ RedistributionResult<Dim> planRedistribution(const ParticleSet<Dim>& particles, 
 }
 
 template RedistributionResult<2> planRedistribution<2>(const ParticleSet<2>&, const CellGrid<2>&,
-                                                       const std::vector<int>&);
+                                                       const std::vector<int>&, const std::optional<OutflowPlane>&);
 template RedistributionResult<3> planRedistribution<3>(const ParticleSet<3>&, const CellGrid<3>&,
-                                                       const std::vector<int>&);
+                                                       const std::vector<int>&, const std::optional<OutflowPlane>&);
 
 }  // namespace nami

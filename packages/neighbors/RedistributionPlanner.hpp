@@ -2,12 +2,15 @@
 // Decides, from the cell ownership, where every owned particle goes at a
 // rebuild: to the rank owning its cell (migration) and, as a ghost, to every
 // other rank owning one of the 3^Dim cells around it. One all-to-all exchange
-// of small records; particles outside the domain box are dropped and counted.
+// of small records; particles outside the domain box are dropped and counted,
+// and so, apart, are fluid particles beyond the outflow plane.
+#include <optional>
 #include <vector>
 
 #include "core/CellGrid.hpp"
 #include "core/ParticleSet.hpp"
 #include "core/Redistribution.hpp"
+#include "neighbors/OutflowPlane.hpp"
 
 namespace nami {
 
@@ -16,12 +19,15 @@ struct RedistributionResult {
   Redistribution plan;
   GlobalId removedLocal = 0;  ///< owned particles of this rank that left the domain (not in the plan)
   std::vector<GlobalId> removedIds;
+  GlobalId deletedLocal = 0;  ///< owned fluid particles of this rank beyond the outflow plane (not in the plan)
+  std::vector<GlobalId> deletedIds;
 };
 
 /// Collective. Owned particles end up ordered by the Z-order of their cell,
 /// then by ID; ghosts are blocked by owning rank, then ordered by ID.
 template <int Dim>
 RedistributionResult<Dim> planRedistribution(const ParticleSet<Dim>& particles, const CellGrid<Dim>& grid,
-                                             const std::vector<int>& cellOwner);
+                                             const std::vector<int>& cellOwner,
+                                             const std::optional<OutflowPlane>& outflow = std::nullopt);
 
 }  // namespace nami

@@ -1,4 +1,4 @@
 nami_add_package(operators
   SOURCES SummationDensity.cpp PressurePoisson.cpp Viscosity.cpp EddyViscosity.cpp PressureGradient.cpp
-          ParticleShifting.cpp
+          ParticleShifting.cpp SpongeLayer.cpp
   DEPENDS Nami::neighbors)

@@ -1,4 +1,4 @@
 nami_add_package(scene
   SOURCES Drop.cpp ExtraParticles.cpp InitialFlow.cpp LatticeBox.cpp LatticePerturbation.cpp ParticleBuilder.cpp
-    SceneLayout.cpp SceneParameters.cpp TankWalls.cpp
+    SceneLayout.cpp SceneParameters.cpp SolitaryWave.cpp TankWalls.cpp
   DEPENDS Nami::core)

@@ -96,6 +96,25 @@ void requireClearOfObstacle(const AxisBox<Dim>& column, const AxisBox<Dim>& obst
                    " (its extent rounded to whole Particle Spacings); accepted: a water column clear of the "
                    "obstacle on some axis");
 }
+
+// The wave's depth is the water column's on the tank floor, and its crest stays inside the tank.
+template <int Dim>
+void requireWaveFitsTank(const SolitaryWave& wave, const Point<Dim>& tankLo, const Point<Dim>& tankHi,
+                         const Point<Dim>& columnHi, double dx)
+{
+  constexpr int up = Dim - 1;
+  const double still = columnHi[up] - tankLo[up];
+  if (std::abs(wave.depth - still) > 0.5 * dx)
+    throw InputError("parameter 'Nami/Scene/Solitary Wave/Depth' = " + lengthText(wave.depth) +
+                     " is not the still-water depth of the tank, " + lengthText(still) +
+                     " (the top of 'Nami/Scene/Water Column' minus the floor of 'Nami/Scene/Tank'); accepted: that "
+                     "depth within half a Particle Spacing");
+  if (columnHi[up] + wave.height > tankHi[up])
+    throw InputError("parameter 'Nami/Scene/Solitary Wave/Height' = " + lengthText(wave.height) +
+                     " raises the crest to " + lengthText(columnHi[up] + wave.height) +
+                     ", above the rim of 'Nami/Scene/Tank' (" + lengthText(tankHi[up]) +
+                     "); accepted: a crest below the rim");
+}
 }  // namespace
 
 template <int Dim>
@@ -147,6 +166,7 @@ SceneLayout<Dim> sceneLayout(const Teuchos::ParameterList& sceneList, const Kern
         "parameter 'Nami/Scene/Initial Pressure' = 'Exact' needs a scene with an exact solution, and "
         "Type '" +
         type + "' has none; accepted with Type 'Drop' only");
+  layout.solitaryWave = solitaryWaveFromParameters(sceneList);
   auto& boxes = layout.boxes;
   if (type == "Block") {
     const auto& block = sceneList.sublist("Block");
@@ -165,7 +185,14 @@ SceneLayout<Dim> sceneLayout(const Teuchos::ParameterList& sceneList, const Kern
     requireBox<Dim>(lo, hi, dx, "Nami/Scene/Water Column");
     if (!inside<Dim>(lo, tankLo, tankHi) || !inside<Dim>(hi, tankLo, tankHi))
       throw InputError("Nami/Scene/Water Column: the column must lie inside the tank's inner box");
-    boxes.emplace_back(lo, hi, dx, ParticleKind::Fluid);
+    if (layout.solitaryWave) {
+      requireWaveFitsTank<Dim>(*layout.solitaryWave, tankLo, tankHi, hi, dx);
+      layout.solitaryWave->stillLevel = hi[Dim - 1];
+      appendSolitaryWaveColumn<Dim>(boxes, *layout.solitaryWave, lo, hi, dx);
+    } else {
+      boxes.emplace_back(lo, hi, dx, ParticleKind::Fluid);
+    }
+    const AxisBox<Dim> fluid = filledRegion(boxes, 0);
     int layers = tank.get<int>("Wall Layers");
     if (layers == 0) layers = static_cast<int>(std::ceil(kernel.support() / dx - 1e-9));
     appendTankWalls<Dim>(boxes, tankLo, tankHi, layers, dx);
@@ -178,7 +205,7 @@ SceneLayout<Dim> sceneLayout(const Teuchos::ParameterList& sceneList, const Kern
       const std::size_t first = boxes.size();
       appendSolidBox<Dim>(boxes, oLo, oHi, dx);
       layout.obstacle = filledRegion(boxes, first);
-      requireClearOfObstacle<Dim>(filledRegion(boxes.front()), *layout.obstacle, dx);
+      requireClearOfObstacle<Dim>(fluid, *layout.obstacle, dx);
     }
   }
   for (const auto& box : boxes) layout.latticeEnd += box.count();

@@ -14,6 +14,7 @@
 #include "scene/Drop.hpp"
 #include "scene/ExtraParticles.hpp"
 #include "scene/LatticeBox.hpp"
+#include "scene/SolitaryWave.hpp"
 
 namespace nami {
 
@@ -43,6 +44,8 @@ struct SceneLayout {
   double wallThickness = 0.0;
   /// The obstacle as its particles fill it (the extent rounded to whole spacings).
   std::optional<AxisBox<Dim>> obstacle;
+  /// Scene/Solitary Wave, its still level the water column's top (Type = Tank only).
+  std::optional<SolitaryWave> solitaryWave;
 
   ParticleCounts counts() const;
   /// The solid a point lies in by more than `margin`, as a phrase naming its
@@ -53,8 +56,9 @@ struct SceneLayout {
 
 /// Throws InputError naming the parameters of a box thinner than one spacing,
 /// a water column outside its tank or overlapping the obstacle, an extra
-/// particle inside a lattice particle's cell, and Initial Pressure = Exact
-/// without a Drop.
+/// particle inside a lattice particle's cell, Initial Pressure = Exact
+/// without a Drop, and a solitary wave whose Depth is not the water column's
+/// or whose crest would rise above the tank's rim.
 template <int Dim>
 SceneLayout<Dim> sceneLayout(const Teuchos::ParameterList& sceneList, const Kernel<Dim>& kernel);
 

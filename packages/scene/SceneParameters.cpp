@@ -7,6 +7,7 @@
 #include "scene/LatticePerturbation.hpp"
 #include "scene/ParticleBuilder.hpp"
 #include "scene/SceneLayout.hpp"
+#include "scene/SolitaryWave.hpp"
 
 namespace nami {
 
@@ -20,7 +21,8 @@ void declareSceneParameters(Teuchos::ParameterList& valid, int dim)
   addNumber(scene, "Particle Spacing", 0.025, 1e-9, 1e9, "Lattice spacing dx (m): the resolution of the run");
   addNumber(scene, "Reference Density", 1000.0, 1e-9, 1e9, "Rest density rho0 of the fluid (kg/m^3)");
   addEnum(scene, "Initial Pressure", "Hydrostatic", {"Hydrostatic", "Zero", "Exact", "Taylor-Green"},
-          "Fluid pressure at t = 0: rho0 |g| (depth below the highest lattice fluid particle), 0, the scene's "
+          "Fluid pressure at t = 0: rho0 |g| (depth below the highest lattice fluid particle, or below the "
+          "solitary wave's surface where there is one), 0, the scene's "
           "exact solution (Type = Drop only: rho0 A0^2 (R^2 - r^2) / Dimension), or the Taylor-Green vortex's "
           "(see Initial Velocity)");
   declareInitialFlowParameters(scene);
@@ -42,6 +44,7 @@ void declareSceneParameters(Teuchos::ParameterList& valid, int dim)
   addBool(obstacle, "Enabled", false, "Whether the tank holds the obstacle");
   addPoint(obstacle, "Lower Corner", Teuchos::Array<double>(dim, 0.4), dim, "Lower corner of the box (m)");
   addPoint(obstacle, "Upper Corner", Teuchos::Array<double>(dim, 0.6), dim, "Upper corner of the box (m)");
+  declareSolitaryWaveParameters(scene);
   declareDropParameters(scene, dim);
   declarePerturbationParameters(scene);
   declareExtraParticleParameters(scene, dim);

@@ -7,6 +7,7 @@
 #include "partition/PartitionParameters.hpp"
 #include "scene/SceneParameters.hpp"
 #include "schemes/SchemeParameters.hpp"
+#include "simulation/BoundaryParameters.hpp"
 #include "simulation/RunParameters.hpp"
 
 namespace nami {
@@ -40,6 +41,7 @@ Teuchos::RCP<Teuchos::ParameterList> validInput(int dim)
   declarePartitionParameters(*valid);
   declareSchemeParameters(*valid);
   declareRunParameters(*valid, dim);
+  declareBoundaryParameters(*valid, dim);
   return valid;
 }
 

@@ -11,6 +11,7 @@
 #include "scene/InitialFlow.hpp"
 #include "scene/SceneParameters.hpp"
 #include "schemes/SchemeParameters.hpp"
+#include "simulation/BoundaryParameters.hpp"
 #include "simulation/OutputDirectory.hpp"
 #include "simulation/PeriodicScene.hpp"
 #include "simulation/ProbePlacement.hpp"
@@ -34,6 +35,8 @@ Preflight<Dim> preflight(const Teuchos::Comm<int>& comm, const Teuchos::Paramete
   Preflight<Dim> p;
   p.domain = domainSettingsFromParameters<Dim>(input, kernel.support());
   requireOrderedCorners(p.domain);
+  p.domain.outflow = outflowFromParameters<Dim>(input, p.domain);
+  p.sponge = spongeFromParameters(input);
   const auto& sceneList = input.sublist("Scene");
   const auto periodicAxes = input.sublist("Domain").get<std::string>("Periodic Axes");
   requirePeriodicAxesFit(p.domain, periodicAxes);

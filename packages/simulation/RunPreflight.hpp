@@ -4,11 +4,13 @@
 // fits the periodic axes, the probes' placement, the output directory) and
 // the memory the run will need. `nami DECK --dry-run` stops here.
 #include <iosfwd>
+#include <optional>
 
 #include <Teuchos_ParameterList.hpp>
 
 #include "core/Kernel.hpp"
 #include "neighbors/ParticleDomain.hpp"
+#include "operators/SpongeLayer.hpp"
 #include "scene/SceneLayout.hpp"
 #include "simulation/MemoryEstimate.hpp"
 
@@ -16,7 +18,8 @@ namespace nami {
 
 template <int Dim>
 struct Preflight {
-  DomainSettings<Dim> domain;
+  DomainSettings<Dim> domain;  ///< with the outflow plane of Boundaries/Outflow
+  std::optional<SpongeZone> sponge;
   SceneLayout<Dim> scene;
   /// A Block filling a box periodic on every axis: no free surface, no wall.
   bool closedBox = false;

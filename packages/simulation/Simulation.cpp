@@ -19,6 +19,7 @@
 #include "input/InputValidation.hpp"
 #include "io/Checkpoint.hpp"
 #include "io/SnapshotWriter.hpp"
+#include "operators/SpongeLayer.hpp"
 #include "operators/SummationDensity.hpp"
 #include "scene/InitialFlow.hpp"
 #include "scene/SceneParameters.hpp"
@@ -77,6 +78,8 @@ Simulation<Dim>::Simulation(const Teuchos::RCP<const Teuchos::Comm<int>>& comm, 
   requireMemoryFits(checked.memory, checked.budget);
   const auto& settings = checked.domain;
   const bool closedBox = checked.closedBox;
+  solitaryWave_ = checked.scene.solitaryWave;
+  sponge_ = checked.sponge;
   const auto& sceneList = input_.sublist("Scene");
   const auto& schemeList = input_.sublist("Scheme");
   CheckpointState state;
@@ -142,6 +145,7 @@ Simulation<Dim>::Simulation(const Teuchos::RCP<const Teuchos::Comm<int>>& comm, 
     } else {
       if (sceneList.get<std::string>("Initial Pressure") == "Hydrostatic") setHydrostaticPressure(g);
       setInitialFlow(*particles_, sceneList);
+      if (solitaryWave_) setSolitaryWaveVelocity<Dim>(*particles_, *solitaryWave_, g, latticeEnd_);
       domain_->updateGhosts({fields::velocity, fields::pressure});
       // Without gravity the flow's own initial speed is the reference (e.g. Taylor-Green's U).
       if (referenceVelocity_ == 0.0) referenceVelocity_ = maxFluidSpeed();
@@ -214,7 +218,10 @@ void Simulation<Dim>::setHydrostaticPressure(double gravity)
   globalTop += 0.5 * particleSpacing(input_.sublist("Scene"));
   const double rho0 = referenceDensity(input_.sublist("Scene"));
   for (int i = 0; i < particles_->numOwned(); ++i)
-    if (kind(i) == fluidKind) p(i) = rho0 * gravity * std::max(0.0, globalTop - x(i, Dim - 1));
+    if (kind(i) == fluidKind) {
+      const double surface = solitaryWave_ ? solitaryWave_->surface(x(i, 0)) : globalTop;
+      p(i) = rho0 * gravity * std::max(0.0, surface - x(i, Dim - 1));
+    }
   domain_->updateGhosts({fields::pressure});
 }
 
@@ -306,6 +313,7 @@ void Simulation<Dim>::timeLoop(std::ostream& log)
   const long firstStep = step_;
   const double startTime = time_;
   GlobalId removedSoFar = domain_->counters().removed;
+  GlobalId deletedSoFar = domain_->counters().deleted;
   while (time_ < endTime * (1.0 - 1e-12) && (maxSteps == 0 || step_ - firstStep < maxSteps)) {
     double eddy = 0.0;  // the last step's largest eddy viscosity bounds this step's viscous limit
     if (turbulent)
@@ -318,6 +326,7 @@ void Simulation<Dim>::timeLoop(std::ostream& log)
     else if (dt > 0.5 * remaining)
       dt = 0.5 * remaining;
     const StepReport report = projection_->advance(dt);
+    if (sponge_) applySponge(*particles_, *sponge_, dt);
     time_ += dt;
     ++step_;
     totals_.steps++;
@@ -344,6 +353,11 @@ void Simulation<Dim>::timeLoop(std::ostream& log)
             << " particle(s) left the domain and were removed (" << domain_->counters().removed << " in all)\n";
       removedSoFar = domain_->counters().removed;
     }
+    deletedInLastStep_ = domain_->counters().deleted - deletedSoFar;
+    deletedSoFar = domain_->counters().deleted;
+    if (deletedInLastStep_ > 0 && root)
+      log << "step " << step_ << ": " << deletedInLastStep_ << " fluid particle(s) crossed the outflow plane and were "
+          << "deleted (" << deletedSoFar << " in all)\n";
     probes_->sample(*particles_, kernel_, time_);
     diagnostics_->sample(*particles_, time_);
     if (snapshots_ && time_ >= nextSnapshot_ * (1.0 - 1e-12)) {
@@ -462,6 +476,7 @@ RunSummary Simulation<Dim>::summarize(const std::string& status, const std::stri
   s.set("solver bytes per particle", heldAll[1] / n);
   s.set("neighbour-list rebuilds", static_cast<long>(domain_->counters().rebuilds));
   s.set("particles removed", static_cast<long>(domain_->counters().removed));
+  s.set("particles deleted at the outflow plane", static_cast<long>(domain_->counters().deleted));
   s.set("mean solver iterations", static_cast<double>(totals_.solverIterations) / static_cast<double>(steps));
   s.set("max solver iterations", static_cast<long>(totals_.maxSolverIterations));
   return s;
@@ -501,6 +516,7 @@ void Simulation<Dim>::reportSummary(const RunSummary& summary, std::ostream* log
           << " bytes/particle\n";
       out << "  neighbour-list rebuilds " << domain_->counters().rebuilds << ", particles removed (left the domain) "
           << domain_->counters().removed;
+      if (domain_->settings().outflow) out << ", deleted at the outflow plane " << domain_->counters().deleted;
       if (domain_->grid().periodicBox().any())
         out << ", wrapped across a periodic face " << domain_->counters().wrapped;
       out << "\n";

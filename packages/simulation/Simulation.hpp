@@ -8,6 +8,7 @@
 #include <iosfwd>
 #include <limits>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -17,6 +18,8 @@
 #include "core/Kernel.hpp"
 #include "core/ParticleSet.hpp"
 #include "neighbors/ParticleDomain.hpp"
+#include "operators/SpongeLayer.hpp"
+#include "scene/SolitaryWave.hpp"
 
 namespace nami {
 
@@ -61,6 +64,9 @@ class Simulation {
   double time() const { return time_; }
   long step() const { return step_; }
   const RunTotals& totals() const { return totals_; }
+  /// Fluid particles deleted beyond the outflow plane in the last step (the
+  /// total: domain().counters().deleted).
+  GlobalId deletedInLastStep() const { return deletedInLastStep_; }
   /// The time stepper, or null for Scheme/Name = None.
   ProjectionStep<Dim>* projection() { return projection_.get(); }
 
@@ -98,6 +104,9 @@ class Simulation {
   /// This rank's peak RSS when the constructor began: libraries, MPI, the input.
   double startupPeakBytes_ = 0.0;
   RunTotals totals_;
+  std::optional<SolitaryWave> solitaryWave_;  ///< Scene/Solitary Wave: initial surface and velocity
+  std::optional<SpongeZone> sponge_;          ///< Boundaries/Sponge, applied after each step
+  GlobalId deletedInLastStep_ = 0;
   double densityRelaxation_ = 0.0;       ///< alpha after the stability guard
   std::vector<std::string> guardNotes_;  ///< the guard's changes and warnings, logged at the start
 };

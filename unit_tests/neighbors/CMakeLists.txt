@@ -3,3 +3,4 @@ nami_add_unit_test(neighbors_migration SOURCES MigrationTest.cpp DEPENDS Nami::n
 nami_add_unit_test(neighbors_density_bitwise SOURCES DensityReproducibilityTest.cpp
   DEPENDS Nami::operators Nami::scene RANKS 1 2 3)
 nami_add_unit_test(neighbors_work_balance SOURCES WorkBalanceTest.cpp DEPENDS Nami::neighbors Nami::scene RANKS 1 2 3)
+nami_add_unit_test(neighbors_outflow SOURCES OutflowPlaneTest.cpp DEPENDS Nami::neighbors Nami::scene RANKS 1 2 3)
