@@ -1,3 +1,3 @@
 nami_add_package(probes
-  SOURCES ProbeContributions.cpp PressureProbes.cpp WaterLevelGauges.cpp ProbeSeries.cpp
-  DEPENDS Nami::core)
+  SOURCES ProbeContributions.cpp PressureProbes.cpp RunUp.cpp WaterLevelGauges.cpp ProbeSeries.cpp
+  DEPENDS Nami::neighbors)

@@ -7,6 +7,7 @@
 #include "input/InputValidation.hpp"
 #include "input/ValueText.hpp"
 #include "probes/PressureProbes.hpp"
+#include "probes/RunUp.hpp"
 #include "probes/WaterLevelGauges.hpp"
 #include "simulation/ProbeRecorder.hpp"
 
@@ -133,6 +134,13 @@ void requireProbesPlaced(const Teuchos::ParameterList& probesList, const SceneLa
   if (const auto sensors = pressureProbesFromParameters<Dim>(probesList, scene.spacing))
     requireSensorsPlaced(*sensors, scene, domain);
   if (const auto gauges = waterLevelGaugesFromParameters<Dim>(probesList)) requireGaugesPlaced(*gauges, scene, domain);
+  // The run-up's droplet test counts fluid neighbours within 2.5 dx in the neighbour list.
+  if (runUpFromParameters<Dim>(probesList, scene.spacing) && domain.support + domain.skin < 2.5 * scene.spacing)
+    throw InputError(
+        "parameter 'Nami/Probes/Run-up/Enabled' = true needs a neighbour search radius of at least 2.5 "
+        "Particle Spacings, and this run's (kernel support x (1 + Nami/Neighbors/Skin)) is " +
+        std::to_string((domain.support + domain.skin) / scene.spacing) +
+        "; accepted: a larger Kernel smoothing length or Skin");
 }
 
 template void requireProbesPlaced<2>(const Teuchos::ParameterList&, const SceneLayout<2>&, const DomainSettings<2>&);

@@ -1,10 +1,12 @@
 #include "simulation/ProbeRecorder.hpp"
 
 #include <cmath>
+#include <limits>
 
 #include "input/InputValidation.hpp"
 #include "probes/PressureProbes.hpp"
 #include "probes/ProbeSeries.hpp"
+#include "probes/RunUp.hpp"
 #include "probes/WaterLevelGauges.hpp"
 
 namespace nami {
@@ -12,6 +14,7 @@ namespace nami {
 namespace {
 const std::string sensorsPath = "Nami/Probes/Pressure Sensors";
 const std::string gaugesPath = "Nami/Probes/Water Level Gauges";
+const std::string runUpPath = "Nami/Probes/Run-up";
 
 void requireLength(std::size_t given, std::size_t expected, const std::string& path, const std::string& what)
 {
@@ -82,10 +85,43 @@ std::unique_ptr<WaterLevelGauges<Dim>> waterLevelGaugesFromParameters(const Teuc
 }
 
 template <int Dim>
+std::unique_ptr<RunUp<Dim>> runUpFromParameters(const Teuchos::ParameterList& probesList, double dx)
+{
+  const auto& r = probesList.sublist("Run-up");
+  if (!r.get<bool>("Enabled")) return nullptr;
+  const auto names = r.get<Teuchos::Array<std::string>>("Transect Names");
+  const auto points = r.get<Teuchos::Array<double>>("Transect Points");
+  if (Dim == 2 && (!names.empty() || !points.empty()))
+    throw InputError("parameters '" + runUpPath +
+                     "/Transect Names' and 'Transect Points' are for 3D runs; a 2D run "
+                     "measures along axis 0; accepted: empty");
+  if (Dim == 3 && names.empty())
+    throw InputError("parameter '" + runUpPath + "/Transect Names' is empty; accepted in 3D: at least one transect");
+  requireLength(points.size(), names.size() * 4, runUpPath + "/Transect Points", "x0, y0, x1, y1 per transect name");
+  std::vector<RunUpTransect<Dim>> transects;
+  for (int k = 0; k < static_cast<int>(names.size()); ++k) {
+    RunUpTransect<Dim> t;
+    t.name = names[k];
+    for (int a = 0; a < Dim - 1; ++a) {
+      t.start[a] = points[4 * k + a];
+      t.end[a] = points[4 * k + 2 + a];
+    }
+    t.halfWidth = r.get<double>("Half Width");
+    transects.push_back(t);
+  }
+  try {
+    return std::make_unique<RunUp<Dim>>(transects, dx);
+  } catch (const std::invalid_argument& e) {
+    throw InputError(runUpPath + ": " + e.what());
+  }
+}
+
+template <int Dim>
 ProbeRecorder<Dim>::ProbeRecorder(const Teuchos::ParameterList& probesList, double dx, double rho0, double gravity,
                                   double referenceHeight)
     : pressure_(pressureProbesFromParameters<Dim>(probesList, dx)),
       levels_(waterLevelGaugesFromParameters<Dim>(probesList)),
+      runUp_(runUpFromParameters<Dim>(probesList, dx)),
       pressureScale_(rho0 * gravity * referenceHeight),
       timeScale_(std::sqrt(gravity / referenceHeight)),
       height_(referenceHeight),
@@ -108,6 +144,15 @@ void ProbeRecorder<Dim>::open(const std::string& directory, const Teuchos::RCP<c
   };
   if (pressure_) pressureSeries_ = start("pressure_sensors.csv", columns(pressure_->names(), "Pa", "p/(rho*g*H)"));
   if (levels_) levelSeries_ = start("water_levels.csv", columns(levels_->names(), "m", "h/H"));
+  if (runUp_) {
+    std::vector<std::string> cols{"t*sqrt(g/H)"};
+    for (const auto& n : runUp_->names()) {
+      cols.push_back(n + " run-up[m]");
+      cols.push_back(n + " shoreline[m]");
+    }
+    runUpSeries_ = start("runup.csv", cols);
+    runUpMaxima_.assign(runUp_->names().size(), -std::numeric_limits<double>::infinity());
+  }
 }
 
 template <int Dim>
@@ -116,11 +161,24 @@ std::vector<std::string> ProbeRecorder<Dim>::files() const
   std::vector<std::string> f;
   if (pressure_) f.push_back("pressure_sensors.csv");
   if (levels_) f.push_back("water_levels.csv");
+  if (runUp_) f.push_back("runup.csv");
   return f;
 }
 
 template <int Dim>
-void ProbeRecorder<Dim>::sample(const ParticleSet<Dim>& particles, const Kernel<Dim>& kernel, double time)
+std::vector<std::pair<std::string, double>> ProbeRecorder<Dim>::runUpMaxima() const
+{
+  std::vector<std::pair<std::string, double>> out;
+  if (!runUp_) return out;
+  const auto names = runUp_->names();
+  for (std::size_t t = 0; t < names.size(); ++t)
+    out.emplace_back(Dim == 2 ? std::string("max run-up") : "max run-up " + names[t], runUpMaxima_[t]);
+  return out;
+}
+
+template <int Dim>
+void ProbeRecorder<Dim>::sample(const ParticleSet<Dim>& particles, ParticleDomain<Dim>& domain,
+                                const Kernel<Dim>& kernel, double time)
 {
   auto record = [&](ProbeSeries& series, const std::vector<double>& si, double scale) {
     std::vector<double> row{time * timeScale_};
@@ -131,11 +189,24 @@ void ProbeRecorder<Dim>::sample(const ParticleSet<Dim>& particles, const Kernel<
   if (pressure_ && pressureSeries_->due(time))
     record(*pressureSeries_, pressure_->measure(particles, kernel), pressureScale_);
   if (levels_ && levelSeries_->due(time)) record(*levelSeries_, levels_->measure(particles, kernel), height_);
+  if (runUp_ && runUpSeries_->due(time)) {
+    domain.updateGhosts({fields::position});
+    std::vector<double> row{time * timeScale_};
+    const auto readings = runUp_->measure(particles, domain.neighbors());
+    for (std::size_t t = 0; t < readings.size(); ++t) {
+      row.push_back(readings[t].elevation);
+      row.push_back(readings[t].shoreline);
+      if (readings[t].elevation > runUpMaxima_[t]) runUpMaxima_[t] = readings[t].elevation;
+    }
+    runUpSeries_->record(time, row);
+  }
 }
 
 NAMI_INSTANTIATE_FOR_DIMENSIONS(ProbeRecorder)
 template std::unique_ptr<PressureProbes<2>> pressureProbesFromParameters<2>(const Teuchos::ParameterList&, double);
 template std::unique_ptr<PressureProbes<3>> pressureProbesFromParameters<3>(const Teuchos::ParameterList&, double);
+template std::unique_ptr<RunUp<2>> runUpFromParameters<2>(const Teuchos::ParameterList&, double);
+template std::unique_ptr<RunUp<3>> runUpFromParameters<3>(const Teuchos::ParameterList&, double);
 template std::unique_ptr<WaterLevelGauges<2>> waterLevelGaugesFromParameters<2>(const Teuchos::ParameterList&);
 template std::unique_ptr<WaterLevelGauges<3>> waterLevelGaugesFromParameters<3>(const Teuchos::ParameterList&);
 

@@ -4,12 +4,14 @@
 // experiments: t sqrt(g/H), p/(rho g H), h/H.
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <Teuchos_ParameterList.hpp>
 
 #include "core/Kernel.hpp"
 #include "core/ParticleSet.hpp"
+#include "neighbors/ParticleDomain.hpp"
 
 namespace nami {
 
@@ -18,6 +20,8 @@ template <int Dim>
 class PressureProbes;
 template <int Dim>
 class WaterLevelGauges;
+template <int Dim>
+class RunUp;
 
 /// The pressure sensors of a validated "Probes" sublist (normals normalised),
 /// or null when it names none. Throws InputError for Positions or Normals of
@@ -29,6 +33,12 @@ std::unique_ptr<PressureProbes<Dim>> pressureProbesFromParameters(const Teuchos:
 /// names none. Throws InputError for Positions of the wrong length or Top <= Bottom.
 template <int Dim>
 std::unique_ptr<WaterLevelGauges<Dim>> waterLevelGaugesFromParameters(const Teuchos::ParameterList& probesList);
+
+/// The run-up probe of a validated "Probes" sublist, or null when not
+/// Enabled. Throws InputError for transects in 2D, none in 3D, Transect
+/// Points of the wrong length or a transect of zero length.
+template <int Dim>
+std::unique_ptr<RunUp<Dim>> runUpFromParameters(const Teuchos::ParameterList& probesList, double dx);
 
 template <int Dim>
 class ProbeRecorder {
@@ -44,16 +54,23 @@ class ProbeRecorder {
   void open(const std::string& directory, const Teuchos::RCP<const Teuchos::Comm<int>>& comm,
             double restartTime = -1.0);
 
-  bool empty() const { return !pressure_ && !levels_; }
-  /// Samples when a sample is due at `time` (collective).
-  void sample(const ParticleSet<Dim>& particles, const Kernel<Dim>& kernel, double time);
+  bool empty() const { return !pressure_ && !levels_ && !runUp_; }
+  /// Samples when a sample is due at `time` (collective). The run-up refreshes
+  /// the ghosts' positions of `domain` (the particles' domain) first.
+  void sample(const ParticleSet<Dim>& particles, ParticleDomain<Dim>& domain, const Kernel<Dim>& kernel, double time);
   std::vector<std::string> files() const;
+  /// "max run-up" (2D) or "max run-up <transect>" (3D) with the highest
+  /// run-up sampled so far (m); empty without the run-up probe.
+  std::vector<std::pair<std::string, double>> runUpMaxima() const;
 
  private:
   std::unique_ptr<PressureProbes<Dim>> pressure_;
   std::unique_ptr<WaterLevelGauges<Dim>> levels_;
   std::unique_ptr<ProbeSeries> pressureSeries_;
   std::unique_ptr<ProbeSeries> levelSeries_;
+  std::unique_ptr<RunUp<Dim>> runUp_;
+  std::unique_ptr<ProbeSeries> runUpSeries_;
+  std::vector<double> runUpMaxima_;
   double pressureScale_;  // rho g H
   double timeScale_;      // sqrt(g / H)
   double height_;         // H

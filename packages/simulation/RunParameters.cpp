@@ -54,7 +54,7 @@ void declareRunParameters(Teuchos::ParameterList& valid, int dim)
           "it, and time-step settings outside the region the stability maps found stable are warned about; "
           "Warn: only warnings; Off: neither (doc/theory.md)");
 
-  auto& probes = addSublist(valid, "Probes", "Pressure sensors and water-level gauges, written as CSV series");
+  auto& probes = addSublist(valid, "Probes", "Pressure sensors, water-level gauges and run-up, written as CSV series");
   addNumber(probes, "Sample Interval", 0.001, 1e-9, inf, "Time between samples (s): a fixed rate");
   addNumber(probes, "Reference Height", 0.0, 0.0, inf,
             "H of the non-dimensional columns t sqrt(g/H), p/(rho g H), h/H (m); 0 = initial fluid height");
@@ -69,6 +69,18 @@ void declareRunParameters(Teuchos::ParameterList& valid, int dim)
   gauges.set("Positions", Teuchos::Array<double>(), "Horizontal positions, Dimension - 1 numbers each (m)");
   addNumber(gauges, "Bottom", 0.0, -inf, inf, "Floor height; levels are measured from it (m)");
   addNumber(gauges, "Top", 1.0, -inf, inf, "Top of the measured line (m)");
+
+  auto& runUp = addSublist(probes, "Run-up",
+                           "The highest elevation reached by water in contact with the bed, and the shoreline there "
+                           "(runup.csv; the maximum in summary.json): along axis 0 in 2D, along transects in 3D. A "
+                           "fluid particle counts when a wall particle lies within 1.5 dx and at least 2 fluid "
+                           "particles within 2.5 dx, so that droplets do not (doc/theory.md)");
+  addBool(runUp, "Enabled", false, "Whether the run measures run-up");
+  runUp.set("Transect Names", Teuchos::Array<std::string>(), "3D only: one name per transect");
+  runUp.set("Transect Points", Teuchos::Array<double>(),
+            "3D only: x0, y0, x1, y1 per transect, the horizontal segment from the sea to the shore (m)");
+  addNumber(runUp, "Half Width", 0.05, 1e-9, inf,
+            "3D only: particles within this horizontal distance of a transect's segment count for it (m)");
 
   auto& run = addSublist(valid, "Run", "What the run may use, checked before anything is built");
   addNumber(run, "Memory Limit", 0.0, 0.0, inf,

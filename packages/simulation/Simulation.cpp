@@ -294,7 +294,7 @@ void Simulation<Dim>::timeLoop(std::ostream& log)
   const bool turbulent = projection_->settings().smagorinskyConstant > 0.0;
 
   if (!restarted_) {
-    probes_->sample(*particles_, kernel_, time_);
+    probes_->sample(*particles_, *domain_, kernel_, time_);
     diagnostics_->sample(*particles_, time_);
     if (snapshots_) {
       snapshots_->write(*particles_, time_, step_);
@@ -314,6 +314,9 @@ void Simulation<Dim>::timeLoop(std::ostream& log)
   const double startTime = time_;
   GlobalId removedSoFar = domain_->counters().removed;
   GlobalId deletedSoFar = domain_->counters().deleted;
+  if (root && deletedSoFar > 0 && !restarted_)
+    log << "set-up: " << deletedSoFar
+        << " fluid particle(s) of the scene lay beyond the outflow plane and were deleted\n";
   while (time_ < endTime * (1.0 - 1e-12) && (maxSteps == 0 || step_ - firstStep < maxSteps)) {
     double eddy = 0.0;  // the last step's largest eddy viscosity bounds this step's viscous limit
     if (turbulent)
@@ -355,10 +358,7 @@ void Simulation<Dim>::timeLoop(std::ostream& log)
     }
     deletedInLastStep_ = domain_->counters().deleted - deletedSoFar;
     deletedSoFar = domain_->counters().deleted;
-    if (deletedInLastStep_ > 0 && root)
-      log << "step " << step_ << ": " << deletedInLastStep_ << " fluid particle(s) crossed the outflow plane and were "
-          << "deleted (" << deletedSoFar << " in all)\n";
-    probes_->sample(*particles_, kernel_, time_);
+    probes_->sample(*particles_, *domain_, kernel_, time_);
     diagnostics_->sample(*particles_, time_);
     if (snapshots_ && time_ >= nextSnapshot_ * (1.0 - 1e-12)) {
       snapshots_->write(*particles_, time_, step_);
@@ -373,6 +373,7 @@ void Simulation<Dim>::timeLoop(std::ostream& log)
           << std::setprecision(3) << dt << "  " << rate << " particle-steps/s  ETA " << std::setprecision(3) << eta
           << " s";
       if (report.pressure.residual > 0.0) log << "  solver " << report.pressure.iterations << " its";
+      if (domain_->settings().outflow) log << "  outflow deleted " << deletedSoFar << " so far";
       log << std::endl;
     }
   }
@@ -477,6 +478,7 @@ RunSummary Simulation<Dim>::summarize(const std::string& status, const std::stri
   s.set("neighbour-list rebuilds", static_cast<long>(domain_->counters().rebuilds));
   s.set("particles removed", static_cast<long>(domain_->counters().removed));
   s.set("particles deleted at the outflow plane", static_cast<long>(domain_->counters().deleted));
+  for (const auto& [key, value] : probes_->runUpMaxima()) s.set(key, value);
   s.set("mean solver iterations", static_cast<double>(totals_.solverIterations) / static_cast<double>(steps));
   s.set("max solver iterations", static_cast<long>(totals_.maxSolverIterations));
   return s;

@@ -65,7 +65,7 @@ class Simulation {
   long step() const { return step_; }
   const RunTotals& totals() const { return totals_; }
   /// Fluid particles deleted beyond the outflow plane in the last step (the
-  /// total: domain().counters().deleted).
+  /// total, those of the set-up's first rebuild included: domain().counters().deleted).
   GlobalId deletedInLastStep() const { return deletedInLastStep_; }
   /// The time stepper, or null for Scheme/Name = None.
   ProjectionStep<Dim>* projection() { return projection_.get(); }
