@@ -1,3 +1,3 @@
 nami_add_package(probes
-  SOURCES ProbeContributions.cpp PressureProbes.cpp RunUp.cpp WaterLevelGauges.cpp ProbeSeries.cpp
+  SOURCES ProbeContributions.cpp PressureProbes.cpp RunUp.cpp TsunamiGauges.cpp WaterLevelGauges.cpp ProbeSeries.cpp
   DEPENDS Nami::neighbors)

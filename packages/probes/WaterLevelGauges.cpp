@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 #include <Teuchos_Comm.hpp>
@@ -12,11 +13,11 @@ namespace nami {
 
 namespace {
 constexpr double surfaceColour = 0.5;
+}  // namespace
 
-// C(z) on the gauge's line from its records, summed in their (ID) order.
 template <int Dim>
-double colour(const ProbeContributions& c, int begin, int end, const std::array<double, Dim - 1>& horizontal, double z,
-              const Kernel<Dim>& kernel)
+double colourOnLine(const ProbeContributions& c, int begin, int end, const std::array<double, Dim - 1>& horizontal,
+                    double z, const Kernel<Dim>& kernel)
 {
   const double support2 = kernel.support() * kernel.support();
   double sum = 0.0;
@@ -28,7 +29,30 @@ double colour(const ProbeContributions& c, int begin, int end, const std::array<
   }
   return sum;
 }
-}  // namespace
+
+template <int Dim>
+double waterLevelOnLine(const ProbeContributions& c, int begin, int end, const std::array<double, Dim - 1>& horizontal,
+                        double bottom, double top, const Kernel<Dim>& kernel)
+{
+  if (begin == end) return std::numeric_limits<double>::quiet_NaN();
+  const double step = 0.25 * kernel.smoothingLength();
+  // Samples bottom + k step below top, then top itself, searched upward.
+  const long long last = static_cast<long long>(std::ceil((top - bottom) / step));
+  auto height = [&](long long k) { return k >= last ? top : std::min(bottom + static_cast<double>(k) * step, top); };
+  bool wet = false;
+  double below = 0.0;  // C at the sample below the current one
+  for (long long k = 0; k <= last; ++k) {
+    const double z = height(k);
+    const double colour = colourOnLine<Dim>(c, begin, end, horizontal, z, kernel);
+    if (colour >= surfaceColour) {
+      wet = true;
+    } else if (wet) {
+      return height(k - 1) + (below - surfaceColour) / (below - colour) * (z - height(k - 1));
+    }
+    below = colour;
+  }
+  return wet ? top : std::numeric_limits<double>::quiet_NaN();
+}
 
 template <int Dim>
 WaterLevelGauges<Dim>::WaterLevelGauges(std::vector<WaterLevelGauge<Dim>> gauges) : gauges_(std::move(gauges))
@@ -75,38 +99,25 @@ std::vector<double> WaterLevelGauges<Dim>::measure(const ParticleSet<Dim>& parti
   contributions.gatherToRoot(*particles.comm());
 
   std::vector<double> depths(numGauges, 0.0);
-  if (particles.comm()->getRank() == 0) {
-    const double step = 0.25 * kernel.smoothingLength();
+  if (particles.comm()->getRank() == 0)
     for (int g = 0; g < numGauges; ++g) {
       const auto& gauge = gauges_[g];
-      const int begin = contributions.begin(g), end = contributions.end(g);
-      if (begin == end) continue;
-      // Samples bottom + k step below top, then top itself, searched upward.
-      const long long last = static_cast<long long>(std::ceil((gauge.top - gauge.bottom) / step));
-      auto height = [&](long long k) {
-        return k >= last ? gauge.top : std::min(gauge.bottom + static_cast<double>(k) * step, gauge.top);
-      };
-      bool wet = false;
-      double below = 0.0;  // C at the sample below the current one
-      double level = gauge.top;
-      for (long long k = 0; k <= last; ++k) {
-        const double z = height(k);
-        const double c = colour<Dim>(contributions, begin, end, gauge.horizontal, z, kernel);
-        if (c >= surfaceColour) {
-          wet = true;
-        } else if (wet) {
-          level = height(k - 1) + (below - surfaceColour) / (below - c) * (z - height(k - 1));
-          break;
-        }
-        below = c;
-      }
-      if (wet) depths[g] = level - gauge.bottom;
+      const double level = waterLevelOnLine<Dim>(contributions, contributions.begin(g), contributions.end(g),
+                                                 gauge.horizontal, gauge.bottom, gauge.top, kernel);
+      if (!std::isnan(level)) depths[g] = level - gauge.bottom;
     }
-  }
   broadcastFromRoot(*particles.comm(), depths);
   return depths;
 }
 
+template double colourOnLine<2>(const ProbeContributions&, int, int, const std::array<double, 1>&, double,
+                                const Kernel<2>&);
+template double colourOnLine<3>(const ProbeContributions&, int, int, const std::array<double, 2>&, double,
+                                const Kernel<3>&);
+template double waterLevelOnLine<2>(const ProbeContributions&, int, int, const std::array<double, 1>&, double, double,
+                                    const Kernel<2>&);
+template double waterLevelOnLine<3>(const ProbeContributions&, int, int, const std::array<double, 2>&, double, double,
+                                    const Kernel<3>&);
 template struct WaterLevelGauge<2>;
 template struct WaterLevelGauge<3>;
 NAMI_INSTANTIATE_FOR_DIMENSIONS(WaterLevelGauges)

@@ -28,6 +28,21 @@
 
 namespace nami {
 
+class ProbeContributions;
+
+/// The level on the vertical line at `horizontal` between bottom and top,
+/// found as above from the fluid records [begin, end) of `records` (each
+/// starting x_f (Dim), V_f), or NaN when the line is dry.
+template <int Dim>
+double waterLevelOnLine(const ProbeContributions& records, int begin, int end,
+                        const std::array<double, Dim - 1>& horizontal, double bottom, double top,
+                        const Kernel<Dim>& kernel);
+
+/// The fluid colour function C at (horizontal, z) from the same records, summed in their order.
+template <int Dim>
+double colourOnLine(const ProbeContributions& records, int begin, int end,
+                    const std::array<double, Dim - 1>& horizontal, double z, const Kernel<Dim>& kernel);
+
 template <int Dim>
 struct WaterLevelGauge {
   std::string name;

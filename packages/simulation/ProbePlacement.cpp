@@ -8,6 +8,7 @@
 #include "input/ValueText.hpp"
 #include "probes/PressureProbes.hpp"
 #include "probes/RunUp.hpp"
+#include "probes/TsunamiGauges.hpp"
 #include "probes/WaterLevelGauges.hpp"
 #include "simulation/ProbeRecorder.hpp"
 
@@ -134,6 +135,7 @@ void requireProbesPlaced(const Teuchos::ParameterList& probesList, const SceneLa
   if (const auto sensors = pressureProbesFromParameters<Dim>(probesList, scene.spacing))
     requireSensorsPlaced(*sensors, scene, domain);
   if (const auto gauges = waterLevelGaugesFromParameters<Dim>(probesList)) requireGaugesPlaced(*gauges, scene, domain);
+  tsunamiGaugesFromParameters<Dim>(probesList, scene.spacing);  // its own checks: Positions, Top > Bottom
   // The run-up's droplet test counts fluid neighbours within 2.5 dx in the neighbour list.
   if (runUpFromParameters<Dim>(probesList, scene.spacing) && domain.support + domain.skin < 2.5 * scene.spacing)
     throw InputError(

@@ -7,6 +7,7 @@
 #include "probes/PressureProbes.hpp"
 #include "probes/ProbeSeries.hpp"
 #include "probes/RunUp.hpp"
+#include "probes/TsunamiGauges.hpp"
 #include "probes/WaterLevelGauges.hpp"
 
 namespace nami {
@@ -15,6 +16,7 @@ namespace {
 const std::string sensorsPath = "Nami/Probes/Pressure Sensors";
 const std::string gaugesPath = "Nami/Probes/Water Level Gauges";
 const std::string runUpPath = "Nami/Probes/Run-up";
+const std::string tsunamiPath = "Nami/Probes/Tsunami Gauges";
 
 void requireLength(std::size_t given, std::size_t expected, const std::string& path, const std::string& what)
 {
@@ -85,6 +87,29 @@ std::unique_ptr<WaterLevelGauges<Dim>> waterLevelGaugesFromParameters(const Teuc
 }
 
 template <int Dim>
+std::unique_ptr<TsunamiGauges<Dim>> tsunamiGaugesFromParameters(const Teuchos::ParameterList& probesList, double dx)
+{
+  const auto& g = probesList.sublist("Tsunami Gauges");
+  const auto names = g.get<Teuchos::Array<std::string>>("Names");
+  if (names.empty()) return nullptr;
+  const auto positions = g.get<Teuchos::Array<double>>("Positions");
+  requireLength(positions.size(), names.size() * (Dim - 1), tsunamiPath + "/Positions",
+                std::to_string(Dim - 1) + " per gauge name");
+  std::vector<TsunamiGauge<Dim>> gauges(names.size());
+  for (std::size_t k = 0; k < gauges.size(); ++k) {
+    gauges[k].name = names[k];
+    for (int a = 0; a < Dim - 1; ++a) gauges[k].horizontal[a] = positions[k * (Dim - 1) + a];
+    gauges[k].bottom = g.get<double>("Bottom");
+    gauges[k].top = g.get<double>("Top");
+  }
+  try {
+    return std::make_unique<TsunamiGauges<Dim>>(gauges, g.get<double>("Still Water Level"), dx);
+  } catch (const std::invalid_argument& e) {
+    throw InputError(tsunamiPath + ": " + e.what());
+  }
+}
+
+template <int Dim>
 std::unique_ptr<RunUp<Dim>> runUpFromParameters(const Teuchos::ParameterList& probesList, double dx)
 {
   const auto& r = probesList.sublist("Run-up");
@@ -121,6 +146,7 @@ ProbeRecorder<Dim>::ProbeRecorder(const Teuchos::ParameterList& probesList, doub
                                   double referenceHeight)
     : pressure_(pressureProbesFromParameters<Dim>(probesList, dx)),
       levels_(waterLevelGaugesFromParameters<Dim>(probesList)),
+      tsunami_(tsunamiGaugesFromParameters<Dim>(probesList, dx)),
       runUp_(runUpFromParameters<Dim>(probesList, dx)),
       pressureScale_(rho0 * gravity * referenceHeight),
       timeScale_(std::sqrt(gravity / referenceHeight)),
@@ -144,6 +170,14 @@ void ProbeRecorder<Dim>::open(const std::string& directory, const Teuchos::RCP<c
   };
   if (pressure_) pressureSeries_ = start("pressure_sensors.csv", columns(pressure_->names(), "Pa", "p/(rho*g*H)"));
   if (levels_) levelSeries_ = start("water_levels.csv", columns(levels_->names(), "m", "h/H"));
+  if (tsunami_) {
+    std::vector<std::string> cols{"t*sqrt(g/H)"};
+    for (const auto& n : tsunami_->names()) {
+      for (const char* c : {" eta[m]", " depth[m]", " bed[m]"}) cols.push_back(n + c);
+      for (int a = 0; a < Dim - 1; ++a) cols.push_back(n + " " + "UV"[a] + "[m/s]");
+    }
+    tsunamiSeries_ = start("tsunami_gauges.csv", cols);
+  }
   if (runUp_) {
     std::vector<std::string> cols{"t*sqrt(g/H)"};
     for (const auto& n : runUp_->names()) {
@@ -161,6 +195,7 @@ std::vector<std::string> ProbeRecorder<Dim>::files() const
   std::vector<std::string> f;
   if (pressure_) f.push_back("pressure_sensors.csv");
   if (levels_) f.push_back("water_levels.csv");
+  if (tsunami_) f.push_back("tsunami_gauges.csv");
   if (runUp_) f.push_back("runup.csv");
   return f;
 }
@@ -189,6 +224,14 @@ void ProbeRecorder<Dim>::sample(const ParticleSet<Dim>& particles, ParticleDomai
   if (pressure_ && pressureSeries_->due(time))
     record(*pressureSeries_, pressure_->measure(particles, kernel), pressureScale_);
   if (levels_ && levelSeries_->due(time)) record(*levelSeries_, levels_->measure(particles, kernel), height_);
+  if (tsunami_ && tsunamiSeries_->due(time)) {
+    std::vector<double> row{time * timeScale_};
+    for (const auto& r : tsunami_->measure(particles, kernel)) {
+      row.insert(row.end(), {r.eta, r.depth, r.bed});
+      row.insert(row.end(), r.velocity.begin(), r.velocity.end());
+    }
+    tsunamiSeries_->record(time, row);
+  }
   if (runUp_ && runUpSeries_->due(time)) {
     domain.updateGhosts({fields::position});
     std::vector<double> row{time * timeScale_};
@@ -205,6 +248,8 @@ void ProbeRecorder<Dim>::sample(const ParticleSet<Dim>& particles, ParticleDomai
 NAMI_INSTANTIATE_FOR_DIMENSIONS(ProbeRecorder)
 template std::unique_ptr<PressureProbes<2>> pressureProbesFromParameters<2>(const Teuchos::ParameterList&, double);
 template std::unique_ptr<PressureProbes<3>> pressureProbesFromParameters<3>(const Teuchos::ParameterList&, double);
+template std::unique_ptr<TsunamiGauges<2>> tsunamiGaugesFromParameters<2>(const Teuchos::ParameterList&, double);
+template std::unique_ptr<TsunamiGauges<3>> tsunamiGaugesFromParameters<3>(const Teuchos::ParameterList&, double);
 template std::unique_ptr<RunUp<2>> runUpFromParameters<2>(const Teuchos::ParameterList&, double);
 template std::unique_ptr<RunUp<3>> runUpFromParameters<3>(const Teuchos::ParameterList&, double);
 template std::unique_ptr<WaterLevelGauges<2>> waterLevelGaugesFromParameters<2>(const Teuchos::ParameterList&);

@@ -22,6 +22,8 @@ template <int Dim>
 class WaterLevelGauges;
 template <int Dim>
 class RunUp;
+template <int Dim>
+class TsunamiGauges;
 
 /// The pressure sensors of a validated "Probes" sublist (normals normalised),
 /// or null when it names none. Throws InputError for Positions or Normals of
@@ -33,6 +35,11 @@ std::unique_ptr<PressureProbes<Dim>> pressureProbesFromParameters(const Teuchos:
 /// names none. Throws InputError for Positions of the wrong length or Top <= Bottom.
 template <int Dim>
 std::unique_ptr<WaterLevelGauges<Dim>> waterLevelGaugesFromParameters(const Teuchos::ParameterList& probesList);
+
+/// The tsunami gauges of a validated "Probes" sublist, or null when it names
+/// none. Throws InputError for Positions of the wrong length or Top <= Bottom.
+template <int Dim>
+std::unique_ptr<TsunamiGauges<Dim>> tsunamiGaugesFromParameters(const Teuchos::ParameterList& probesList, double dx);
 
 /// The run-up probe of a validated "Probes" sublist, or null when not
 /// Enabled. Throws InputError for transects in 2D, none in 3D, Transect
@@ -54,7 +61,7 @@ class ProbeRecorder {
   void open(const std::string& directory, const Teuchos::RCP<const Teuchos::Comm<int>>& comm,
             double restartTime = -1.0);
 
-  bool empty() const { return !pressure_ && !levels_ && !runUp_; }
+  bool empty() const { return !pressure_ && !levels_ && !tsunami_ && !runUp_; }
   /// Samples when a sample is due at `time` (collective). The run-up refreshes
   /// the ghosts' positions of `domain` (the particles' domain) first.
   void sample(const ParticleSet<Dim>& particles, ParticleDomain<Dim>& domain, const Kernel<Dim>& kernel, double time);
@@ -68,6 +75,8 @@ class ProbeRecorder {
   std::unique_ptr<WaterLevelGauges<Dim>> levels_;
   std::unique_ptr<ProbeSeries> pressureSeries_;
   std::unique_ptr<ProbeSeries> levelSeries_;
+  std::unique_ptr<TsunamiGauges<Dim>> tsunami_;
+  std::unique_ptr<ProbeSeries> tsunamiSeries_;
   std::unique_ptr<RunUp<Dim>> runUp_;
   std::unique_ptr<ProbeSeries> runUpSeries_;
   std::vector<double> runUpMaxima_;

@@ -54,7 +54,8 @@ void declareRunParameters(Teuchos::ParameterList& valid, int dim)
           "it, and time-step settings outside the region the stability maps found stable are warned about; "
           "Warn: only warnings; Off: neither (doc/theory.md)");
 
-  auto& probes = addSublist(valid, "Probes", "Pressure sensors, water-level gauges and run-up, written as CSV series");
+  auto& probes =
+      addSublist(valid, "Probes", "Pressure sensors, water-level and tsunami gauges and run-up, written as CSV series");
   addNumber(probes, "Sample Interval", 0.001, 1e-9, inf, "Time between samples (s): a fixed rate");
   addNumber(probes, "Reference Height", 0.0, 0.0, inf,
             "H of the non-dimensional columns t sqrt(g/H), p/(rho g H), h/H (m); 0 = initial fluid height");
@@ -70,6 +71,16 @@ void declareRunParameters(Teuchos::ParameterList& valid, int dim)
   addNumber(gauges, "Bottom", 0.0, -inf, inf, "Floor height; levels are measured from it (m)");
   addNumber(gauges, "Top", 1.0, -inf, inf, "Top of the measured line (m)");
 
+  auto& tsunami = addSublist(probes, "Tsunami Gauges",
+                             "Gauges over a bed that need not be flat (tsunami_gauges.csv): the surface elevation eta "
+                             "above the Still Water Level, the depth above the local bed (the top of the wall "
+                             "particles in the gauge's column) and the depth-averaged horizontal velocity");
+  tsunami.set("Names", Teuchos::Array<std::string>(), "One name per gauge");
+  tsunami.set("Positions", Teuchos::Array<double>(), "Horizontal positions, Dimension - 1 numbers each (m)");
+  addNumber(tsunami, "Still Water Level", 0.0, -inf, inf,
+            "Height of the still-water surface; eta is measured from it (m)");
+  addNumber(tsunami, "Bottom", 0.0, -inf, inf, "The bed where a gauge's column holds no wall particle (m)");
+  addNumber(tsunami, "Top", 1.0, -inf, inf, "Top of the measured line; wall particles above it are not the bed (m)");
   auto& runUp = addSublist(probes, "Run-up",
                            "The highest elevation reached by water in contact with the bed, and the shoreline there "
                            "(runup.csv; the maximum in summary.json): along axis 0 in 2D, along transects in 3D. A "
