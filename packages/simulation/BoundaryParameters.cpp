@@ -4,6 +4,7 @@
 
 #include "input/InputValidation.hpp"
 #include "input/ParameterSpec.hpp"
+#include "input/ValueText.hpp"
 
 namespace nami {
 
@@ -41,7 +42,7 @@ std::optional<SpongeZone> spongeFromParameters(const Teuchos::ParameterList& inp
   zone.end = list.get<double>("End");
   zone.strength = list.get<double>("Strength");
   if (zone.end == zone.start)
-    throw InputError("parameters '" + path + "/Start' and 'End' are both " + std::to_string(zone.start) +
+    throw InputError("parameters '" + path + "/Start' and 'End' are both " + numberText(zone.start) +
                      "; accepted: End != Start (the zone runs from Start to End)");
   return zone;
 }
@@ -60,9 +61,9 @@ std::optional<OutflowPlane> outflowFromParameters(const Teuchos::ParameterList& 
   if (plane.side == 0) throw InputError("parameter '" + path + "/Side' = 0 is not accepted; accepted: 1, -1");
   const double lower = domain.lower[plane.axis], upper = domain.upper[plane.axis];
   if (!(plane.position > lower && plane.position < upper))
-    throw InputError("parameter '" + path + "/Position' = " + std::to_string(plane.position) +
-                     " lies outside the domain box on that axis ('Nami/Domain': " + std::to_string(lower) + " to " +
-                     std::to_string(upper) + "); accepted: a position inside it");
+    throw InputError("parameter '" + path + "/Position' = " + numberText(plane.position) +
+                     " lies outside the domain box on that axis ('Nami/Domain': " + numberText(lower) + " to " +
+                     numberText(upper) + "); accepted: a position inside it");
   return plane;
 }
 

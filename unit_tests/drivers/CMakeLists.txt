@@ -131,6 +131,15 @@ nami_add_parallel_input_error_test(gauge_inside_obstacle ${decks}/gauge_inside_o
 nami_add_parallel_input_error_test(column_overlaps_obstacle ${decks}/column_overlaps_obstacle.xml
   "'Nami/Scene/Water Column' \\{0, 0\\} - \\{0.5, 0.5\\} overlaps 'Nami/Scene/Obstacle'"
   "accepted: a water column clear of the obstacle")
+nami_add_parallel_input_error_test(outflow_outside_domain ${decks}/outflow_outside_domain.xml
+  "'Nami/Boundaries/Outflow/Position' = 1.5" "outside the domain box" "accepted: a position inside it")
+nami_add_parallel_input_error_test(sponge_without_length ${decks}/sponge_without_length.xml
+  "'Nami/Boundaries/Sponge/Start' and 'End' are both 0.8" "accepted: End != Start")
+nami_add_parallel_input_error_test(solitary_wave_depth ${decks}/solitary_wave_depth.xml
+  "'Nami/Scene/Solitary Wave/Depth' = 0.3 is not the still-water depth of the tank, 0.5"
+  "accepted: that depth within half a Particle Spacing")
+nami_add_parallel_input_error_test(run_up_transects_2d ${decks}/run_up_transects_2d.xml
+  "'Nami/Probes/Run-up/Transect Names' and 'Transect Points' are for 3D runs" "accepted: empty")
 nami_add_parallel_input_error_test(root_not_nami ${decks}/root_not_nami.xml
   "the root ParameterList is named 'Nami Deck'" "accepted: 'Nami'")
 nami_add_parallel_input_error_test(deck_is_directory ${decks}
