@@ -8,6 +8,7 @@
 #include "scene/SceneParameters.hpp"
 #include "schemes/SchemeParameters.hpp"
 #include "schemes/SchemeRegistry.hpp"
+#include "simulation/BoundaryParameters.hpp"
 #include "simulation/RunParameters.hpp"
 
 namespace nami {
@@ -57,6 +58,7 @@ Teuchos::RCP<Teuchos::ParameterList> validInput(int dim)
   declarePartitionParameters(*valid);
   declareSchemeParameters(*valid);
   declareRunParameters(*valid, dim);
+  declareBoundaryParameters(*valid, dim);
   return valid;
 }
 

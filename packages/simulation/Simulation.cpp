@@ -20,6 +20,7 @@
 #include "input/InputValidation.hpp"
 #include "io/Checkpoint.hpp"
 #include "io/SnapshotWriter.hpp"
+#include "operators/SpongeLayer.hpp"
 #include "operators/SummationDensity.hpp"
 #include "scene/InitialFlow.hpp"
 #include "scene/SceneParameters.hpp"
@@ -80,6 +81,8 @@ Simulation<Dim>::Simulation(const Teuchos::RCP<const Teuchos::Comm<int>>& comm, 
   requireMemoryFits(checked.memory, checked.budget);
   const auto& settings = checked.domain;
   const bool closedBox = checked.closedBox;
+  solitaryWave_ = checked.scene.solitaryWave;
+  sponge_ = checked.sponge;
   const auto& sceneList = input_.sublist("Scene");
   const auto& schemeList = input_.sublist("Scheme");
   CheckpointState state;
@@ -139,6 +142,7 @@ Simulation<Dim>::Simulation(const Teuchos::RCP<const Teuchos::Comm<int>>& comm, 
     } else {
       if (sceneList.get<std::string>("Initial Pressure") == "Hydrostatic") setHydrostaticPressure(g);
       setInitialFlow(*particles_, sceneList);
+      if (solitaryWave_) setSolitaryWaveVelocity<Dim>(*particles_, *solitaryWave_, g, latticeEnd_);
       domain_->updateGhosts({fields::velocity, fields::pressure});
       // Without gravity the flow's own initial speed is the reference (e.g. Taylor-Green's U).
       if (referenceVelocity_ == 0.0) referenceVelocity_ = maxFluidSpeed();
@@ -211,7 +215,10 @@ void Simulation<Dim>::setHydrostaticPressure(double gravity)
   globalTop += 0.5 * particleSpacing(input_.sublist("Scene"));
   const double rho0 = referenceDensity(input_.sublist("Scene"));
   for (int i = 0; i < particles_->numOwned(); ++i)
-    if (kind(i) == fluidKind) p(i) = rho0 * gravity * std::max(0.0, globalTop - x(i, Dim - 1));
+    if (kind(i) == fluidKind) {
+      const double surface = solitaryWave_ ? solitaryWave_->surface(x(i, 0)) : globalTop;
+      p(i) = rho0 * gravity * std::max(0.0, surface - x(i, Dim - 1));
+    }
   domain_->updateGhosts({fields::pressure});
 }
 
@@ -284,7 +291,7 @@ void Simulation<Dim>::timeLoop(std::ostream& log)
   const double particles = static_cast<double>(particles_->numGlobal());
 
   if (!restarted_) {
-    probes_->sample(*particles_, kernel_, time_);
+    probes_->sample(*particles_, *domain_, kernel_, time_);
     diagnostics_->sample(*particles_, time_);
     if (snapshots_) {
       snapshots_->write(*particles_, time_, step_);
@@ -303,6 +310,10 @@ void Simulation<Dim>::timeLoop(std::ostream& log)
   const long firstStep = step_;
   const double startTime = time_;
   GlobalId removedSoFar = domain_->counters().removed;
+  GlobalId deletedSoFar = domain_->counters().deleted;
+  if (root && deletedSoFar > 0 && !restarted_)
+    log << "set-up: " << deletedSoFar
+        << " fluid particle(s) of the scene lay beyond the outflow plane and were deleted\n";
   while (time_ < endTime * (1.0 - 1e-12) && (maxSteps == 0 || step_ - firstStep < maxSteps)) {
     double eddy = 0.0;  // the last step's largest eddy viscosity bounds this step's viscous limit
     Teuchos::reduceAll(comm, Teuchos::REDUCE_MAX, scheme_->largestEddyViscosity(), Teuchos::outArg(eddy));
@@ -315,6 +326,7 @@ void Simulation<Dim>::timeLoop(std::ostream& log)
     else if (dt > 0.5 * remaining)
       dt = 0.5 * remaining;
     const StepReport report = scheme_->advance(dt);
+    if (sponge_) applySponge(*particles_, *sponge_, dt);
     time_ += dt;
     ++step_;
     totals_.steps++;
@@ -342,7 +354,9 @@ void Simulation<Dim>::timeLoop(std::ostream& log)
             << " particle(s) left the domain and were removed (" << domain_->counters().removed << " in all)\n";
       removedSoFar = domain_->counters().removed;
     }
-    probes_->sample(*particles_, kernel_, time_);
+    deletedInLastStep_ = domain_->counters().deleted - deletedSoFar;
+    deletedSoFar = domain_->counters().deleted;
+    probes_->sample(*particles_, *domain_, kernel_, time_);
     diagnostics_->sample(*particles_, time_);
     if (snapshots_ && time_ >= nextSnapshot_ * (1.0 - 1e-12)) {
       snapshots_->write(*particles_, time_, step_);
@@ -357,6 +371,7 @@ void Simulation<Dim>::timeLoop(std::ostream& log)
           << std::setprecision(3) << dt << "  " << rate << " particle-steps/s  ETA " << std::setprecision(3) << eta
           << " s";
       if (report.residual > 0.0) log << "  solver " << report.iterations << " its";
+      if (domain_->settings().outflow) log << "  outflow deleted " << deletedSoFar << " so far";
       log << std::endl;
     }
   }
@@ -450,6 +465,8 @@ RunSummary Simulation<Dim>::summarize(const std::string& status, const std::stri
   s.set("solver bytes per particle", heldAll[1] / n);
   s.set("neighbour-list rebuilds", static_cast<long>(domain_->counters().rebuilds));
   s.set("particles removed", static_cast<long>(domain_->counters().removed));
+  s.set("particles deleted at the outflow plane", static_cast<long>(domain_->counters().deleted));
+  for (const auto& [key, value] : probes_->runUpMaxima()) s.set(key, value);
   s.set("mean solver iterations", static_cast<double>(totals_.solverIterations) / static_cast<double>(steps));
   s.set("max solver iterations", static_cast<long>(totals_.maxSolverIterations));
   return s;
@@ -488,6 +505,7 @@ void Simulation<Dim>::reportSummary(const RunSummary& summary, std::ostream* log
           << " bytes/particle\n";
       out << "  neighbour-list rebuilds " << domain_->counters().rebuilds << ", particles removed (left the domain) "
           << domain_->counters().removed;
+      if (domain_->settings().outflow) out << ", deleted at the outflow plane " << domain_->counters().deleted;
       if (domain_->grid().periodicBox().any())
         out << ", wrapped across a periodic face " << domain_->counters().wrapped;
       out << "\n";

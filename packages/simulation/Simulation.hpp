@@ -8,6 +8,7 @@
 #include <iosfwd>
 #include <limits>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -17,6 +18,8 @@
 #include "core/Kernel.hpp"
 #include "core/ParticleSet.hpp"
 #include "neighbors/ParticleDomain.hpp"
+#include "operators/SpongeLayer.hpp"
+#include "scene/SolitaryWave.hpp"
 
 namespace nami {
 
@@ -64,6 +67,9 @@ class Simulation {
   const RunTotals& totals() const { return totals_; }
   /// The scheme that steps the run, or null for Scheme/Name = None.
   Scheme<Dim>* scheme() { return scheme_.get(); }
+  /// Fluid particles deleted beyond the outflow plane in the last step (the
+  /// total, those of the set-up's first rebuild included: domain().counters().deleted).
+  GlobalId deletedInLastStep() const { return deletedInLastStep_; }
 
  private:
   void reportParticleBlock(std::ostream& log);
@@ -99,6 +105,9 @@ class Simulation {
   /// This rank's peak RSS when the constructor began: libraries, MPI, the input.
   double startupPeakBytes_ = 0.0;
   RunTotals totals_;
+  std::optional<SolitaryWave> solitaryWave_;  ///< Scene/Solitary Wave: initial surface and velocity
+  std::optional<SpongeZone> sponge_;          ///< Boundaries/Sponge, applied after each step
+  GlobalId deletedInLastStep_ = 0;
   std::vector<std::string> guardNotes_;  ///< the guard's changes and warnings, logged at the start
 };
 
