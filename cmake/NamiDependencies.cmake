@@ -28,3 +28,14 @@ target_include_directories(nami_hdf5 SYSTEM INTERFACE ${HDF5_C_INCLUDE_DIRS})
 target_link_libraries(nami_hdf5 INTERFACE ${HDF5_C_LIBRARIES})
 
 find_package(Boost 1.74 REQUIRED)
+
+# GDAL reads terrain rasters of any format (packages/terrain); the native
+# ESRI ASCII and XYZ readers need nothing. Looked for after HDF5, and linked
+# privately by nami_terrain alone: its include directory (/usr/include/gdal)
+# holds no HDF5 header, so the parallel HDF5 above keeps its place.
+find_package(GDAL CONFIG QUIET)
+option(NAMI_WITH_GDAL "Read terrain rasters through GDAL (GeoTIFF, ...)" ${GDAL_FOUND})
+if(NAMI_WITH_GDAL AND NOT GDAL_FOUND)
+  message(FATAL_ERROR "NAMI_WITH_GDAL is ON but GDAL was not found; on Debian install libgdal-dev")
+endif()
+message(STATUS "GDAL terrain rasters: ${NAMI_WITH_GDAL}")

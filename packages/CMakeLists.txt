@@ -1,8 +1,9 @@
-# Dependency order: input <- core <- partition <- neighbors <- scene, operators <- simulation.
+# Dependency order: input <- core <- partition <- neighbors <- scene (<- terrain), operators <- simulation.
 add_subdirectory(input)
 add_subdirectory(core)
 add_subdirectory(partition)
 add_subdirectory(neighbors)
+add_subdirectory(terrain)
 add_subdirectory(scene)
 add_subdirectory(operators)
 add_subdirectory(io)

@@ -1,4 +1,4 @@
 nami_add_package(scene
   SOURCES Drop.cpp ExtraParticles.cpp InitialFlow.cpp LatticeBox.cpp LatticePerturbation.cpp ParticleBuilder.cpp
-    SceneLayout.cpp SceneParameters.cpp TankWalls.cpp
-  DEPENDS Nami::core)
+    SceneLayout.cpp SceneParameters.cpp TankWalls.cpp TerrainBed.cpp TerrainLattice.cpp TerrainParameters.cpp
+  DEPENDS Nami::core Nami::terrain)

@@ -37,9 +37,52 @@ std::unique_ptr<ParticleSet<Dim>> buildParticles(const Teuchos::RCP<const Teucho
   return particles;
 }
 
+template <int Dim>
+std::unique_ptr<ParticleSet<Dim>> buildParticles(const Teuchos::RCP<const Teuchos::Comm<int>>& comm,
+                                                 const TerrainLattice<Dim>& terrain,
+                                                 const std::vector<LatticeBox<Dim>>& boxes, double density)
+{
+  GlobalId extra = 0;
+  for (const auto& box : boxes) extra += box.count();
+  const GlobalId rank = comm->getRank(), size = comm->getSize(), first = terrain.counts().total();
+  const GlobalId begin = extra * rank / size, end = extra * (rank + 1) / size;
+  std::vector<GlobalId> ids;
+  ids.reserve(static_cast<std::size_t>(terrain.localCount() + end - begin));
+  for (GlobalId k = 0; k < terrain.localCount(); ++k) ids.push_back(terrain.firstId() + k);
+  for (GlobalId id = begin; id < end; ++id) ids.push_back(first + id);
+  auto particles = std::make_unique<ParticleSet<Dim>>(comm, ids);
+  particles->addField(fields::mass);
+  FieldView x = particles->field(fields::position);
+  FieldView kind = particles->field(fields::kind);
+  FieldView mass = particles->field(fields::mass);
+  const double m = density * std::pow(terrain.spacing(), Dim);
+  int i = 0;
+  terrain.forEachParticle([&](const Point<Dim>& p, ParticleKind k) {
+    for (int a = 0; a < Dim; ++a) x(i, a) = p[a];
+    kind(i) = static_cast<double>(k);
+    mass(i++) = m;
+  });
+  GlobalId boxFirst = 0;
+  std::size_t b = 0;
+  for (GlobalId id = begin; id < end; ++id, ++i) {
+    while (id >= boxFirst + boxes[b].count()) boxFirst += boxes[b++].count();
+    const Point<Dim> p = boxes[b].position(id - boxFirst);
+    for (int a = 0; a < Dim; ++a) x(i, a) = p[a];
+    kind(i) = static_cast<double>(boxes[b].kind());
+    mass(i) = density * std::pow(boxes[b].spacing(), Dim);
+  }
+  return particles;
+}
+
 template std::unique_ptr<ParticleSet<2>> buildParticles<2>(const Teuchos::RCP<const Teuchos::Comm<int>>&,
                                                            const std::vector<LatticeBox<2>>&, double);
 template std::unique_ptr<ParticleSet<3>> buildParticles<3>(const Teuchos::RCP<const Teuchos::Comm<int>>&,
                                                            const std::vector<LatticeBox<3>>&, double);
+template std::unique_ptr<ParticleSet<2>> buildParticles<2>(const Teuchos::RCP<const Teuchos::Comm<int>>&,
+                                                           const TerrainLattice<2>&, const std::vector<LatticeBox<2>>&,
+                                                           double);
+template std::unique_ptr<ParticleSet<3>> buildParticles<3>(const Teuchos::RCP<const Teuchos::Comm<int>>&,
+                                                           const TerrainLattice<3>&, const std::vector<LatticeBox<3>>&,
+                                                           double);
 
 }  // namespace nami

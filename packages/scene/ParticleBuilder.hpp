@@ -10,12 +10,21 @@
 
 #include "core/ParticleSet.hpp"
 #include "scene/LatticeBox.hpp"
+#include "scene/TerrainLattice.hpp"
 
 namespace nami {
 
 /// Fills position, kind and mass (spacing^Dim * density).
 template <int Dim>
 std::unique_ptr<ParticleSet<Dim>> buildParticles(const Teuchos::RCP<const Teuchos::Comm<int>>& comm,
+                                                 const std::vector<LatticeBox<Dim>>& boxes, double density);
+
+/// A terrain scene: the IDs [0, terrain total) are the terrain's, each rank
+/// creating its own columns' particles; the boxes (extra particles) take the
+/// IDs after them, shared as above.
+template <int Dim>
+std::unique_ptr<ParticleSet<Dim>> buildParticles(const Teuchos::RCP<const Teuchos::Comm<int>>& comm,
+                                                 const TerrainLattice<Dim>& terrain,
                                                  const std::vector<LatticeBox<Dim>>& boxes, double density);
 
 }  // namespace nami

@@ -7,6 +7,7 @@
 
 #include "input/InputValidation.hpp"
 #include "scene/TankWalls.hpp"
+#include "scene/TerrainParameters.hpp"
 
 namespace nami {
 
@@ -102,6 +103,11 @@ template <int Dim>
 ParticleCounts SceneLayout<Dim>::counts() const
 {
   ParticleCounts c;
+  if (terrain) {
+    c.fluid = terrain->counts().fluid;
+    c.wall = terrain->counts().wall;
+    c.dummy = terrain->counts().dummy;
+  }
   for (const auto& box : boxes) {
     if (box.kind() == ParticleKind::Fluid) c.fluid += box.count();
     if (box.kind() == ParticleKind::Wall) c.wall += box.count();
@@ -136,7 +142,8 @@ std::string SceneLayout<Dim>::solidContaining(const Point<Dim>& p, double margin
 }
 
 template <int Dim>
-SceneLayout<Dim> sceneLayout(const Teuchos::ParameterList& sceneList, const Kernel<Dim>& kernel)
+SceneLayout<Dim> sceneLayout(const Teuchos::Comm<int>& comm, const Teuchos::ParameterList& sceneList,
+                             const Kernel<Dim>& kernel)
 {
   SceneLayout<Dim> layout;
   const double dx = sceneList.get<double>("Particle Spacing");
@@ -156,6 +163,15 @@ SceneLayout<Dim> sceneLayout(const Teuchos::ParameterList& sceneList, const Kern
   } else if (type == "Drop") {
     layout.drop = dropFromParameters<Dim>(sceneList.sublist("Drop"), dx);
     appendDropLattice<Dim>(boxes, layout.drop, dx);
+  } else if (type == "Terrain") {
+    const TerrainSettings<Dim> settings = terrainFromParameters<Dim>(sceneList.sublist("Terrain"));
+    int layers = settings.wallLayers;
+    if (layers == 0) layers = static_cast<int>(std::ceil(kernel.support() / dx - 1e-9));
+    const double level = settings.stillWaterLevel;
+    layout.terrain = std::make_shared<const TerrainLattice<Dim>>(comm, settings, dx, layers,
+                                                                 [level](const Point<Dim - 1>&) { return level; });
+    layout.wallThickness = layers * dx;
+    layout.latticeEnd = layout.terrain->counts().total();
   } else {
     const auto& tank = sceneList.sublist("Tank");
     const auto& column = sceneList.sublist("Water Column");
@@ -189,7 +205,7 @@ SceneLayout<Dim> sceneLayout(const Teuchos::ParameterList& sceneList, const Kern
 }
 
 NAMI_INSTANTIATE_FOR_DIMENSIONS(SceneLayout)
-template SceneLayout<2> sceneLayout<2>(const Teuchos::ParameterList&, const Kernel<2>&);
-template SceneLayout<3> sceneLayout<3>(const Teuchos::ParameterList&, const Kernel<3>&);
+template SceneLayout<2> sceneLayout<2>(const Teuchos::Comm<int>&, const Teuchos::ParameterList&, const Kernel<2>&);
+template SceneLayout<3> sceneLayout<3>(const Teuchos::Comm<int>&, const Teuchos::ParameterList&, const Kernel<3>&);
 
 }  // namespace nami

@@ -1,19 +1,24 @@
 #pragma once
 // What a validated "Scene" sublist will build, before any particle exists:
 // its lattice boxes in ID order (the lattice, then one single-cell box per
-// extra particle) and its solids. From it the driver counts particles by kind
+// extra particle) and its solids; for Type = Terrain, the terrain lattice
+// (each rank's columns, counted over all ranks) in place of the boxes of the
+// lattice. From it the driver counts particles by kind
 // (the memory estimate) and checks probes against the walls; buildScene turns
 // it into particles.
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
+#include <Teuchos_Comm.hpp>
 #include <Teuchos_ParameterList.hpp>
 
 #include "core/Kernel.hpp"
 #include "scene/Drop.hpp"
 #include "scene/ExtraParticles.hpp"
 #include "scene/LatticeBox.hpp"
+#include "scene/TerrainLattice.hpp"
 
 namespace nami {
 
@@ -43,6 +48,9 @@ struct SceneLayout {
   double wallThickness = 0.0;
   /// The obstacle as its particles fill it (the extent rounded to whole spacings).
   std::optional<AxisBox<Dim>> obstacle;
+  /// Type = Terrain: the lattice on the bed (IDs [0, its total)); the boxes
+  /// then hold the extra particles only.
+  std::shared_ptr<const TerrainLattice<Dim>> terrain;
 
   ParticleCounts counts() const;
   /// The solid a point lies in by more than `margin`, as a phrase naming its
@@ -54,8 +62,10 @@ struct SceneLayout {
 /// Throws InputError naming the parameters of a box thinner than one spacing,
 /// a water column outside its tank or overlapping the obstacle, an extra
 /// particle inside a lattice particle's cell, and Initial Pressure = Exact
-/// without a Drop.
+/// without a Drop. Collective (a terrain's columns are shared among the
+/// ranks); throws the same InputError on every rank.
 template <int Dim>
-SceneLayout<Dim> sceneLayout(const Teuchos::ParameterList& sceneList, const Kernel<Dim>& kernel);
+SceneLayout<Dim> sceneLayout(const Teuchos::Comm<int>& comm, const Teuchos::ParameterList& sceneList,
+                             const Kernel<Dim>& kernel);
 
 }  // namespace nami

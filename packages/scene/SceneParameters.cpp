@@ -7,16 +7,17 @@
 #include "scene/LatticePerturbation.hpp"
 #include "scene/ParticleBuilder.hpp"
 #include "scene/SceneLayout.hpp"
+#include "scene/TerrainParameters.hpp"
 
 namespace nami {
 
 void declareSceneParameters(Teuchos::ParameterList& valid, int dim)
 {
   auto& scene = addSublist(valid, "Scene", "The particles a run starts from");
-  addEnum(scene, "Type", "Tank", {"Block", "Tank", "Drop"},
+  addEnum(scene, "Type", "Tank", {"Block", "Tank", "Drop", "Terrain"},
           "Block: one block of fluid particles on a lattice; Tank: a water column in an open-topped tank of wall "
           "particles, with an optional box obstacle; Drop: a circle or sphere of fluid with a straining velocity "
-          "field, no walls");
+          "field, no walls; Terrain: still water over a bed from an elevation raster or a 2D profile (Terrain)");
   addNumber(scene, "Particle Spacing", 0.025, 1e-9, 1e9, "Lattice spacing dx (m): the resolution of the run");
   addNumber(scene, "Reference Density", 1000.0, 1e-9, 1e9, "Rest density rho0 of the fluid (kg/m^3)");
   addEnum(scene, "Initial Pressure", "Hydrostatic", {"Hydrostatic", "Zero", "Exact", "Taylor-Green"},
@@ -43,6 +44,7 @@ void declareSceneParameters(Teuchos::ParameterList& valid, int dim)
   addPoint(obstacle, "Lower Corner", Teuchos::Array<double>(dim, 0.4), dim, "Lower corner of the box (m)");
   addPoint(obstacle, "Upper Corner", Teuchos::Array<double>(dim, 0.6), dim, "Upper corner of the box (m)");
   declareDropParameters(scene, dim);
+  declareTerrainParameters(scene, dim);
   declarePerturbationParameters(scene);
   declareExtraParticleParameters(scene, dim);
 }
@@ -61,10 +63,12 @@ template <int Dim>
 std::unique_ptr<ParticleSet<Dim>> buildScene(const Teuchos::RCP<const Teuchos::Comm<int>>& comm,
                                              const Teuchos::ParameterList& sceneList, const Kernel<Dim>& kernel)
 {
-  const SceneLayout<Dim> layout = sceneLayout<Dim>(sceneList, kernel);
+  const SceneLayout<Dim> layout = sceneLayout<Dim>(*comm, sceneList, kernel);
   const double dx = layout.spacing;
   const double rho0 = referenceDensity(sceneList);
-  auto particles = buildParticles<Dim>(comm, layout.boxes, rho0 / latticeSum(kernel, dx));
+  const double density = rho0 / latticeSum(kernel, dx);
+  auto particles = layout.terrain ? buildParticles<Dim>(comm, *layout.terrain, layout.boxes, density)
+                                  : buildParticles<Dim>(comm, layout.boxes, density);
   const auto& perturbation = sceneList.sublist("Perturbation");
   perturbLattice<Dim>(*particles, perturbation.get<double>("Amplitude") * dx,
                       static_cast<std::uint64_t>(perturbation.get<int>("Seed")), 0, layout.latticeEnd);

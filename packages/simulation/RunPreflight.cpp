@@ -26,6 +26,21 @@ void requireOrderedCorners(const DomainSettings<Dim>& s)
       throw InputError("Nami/Domain: 'Upper Corner' must exceed 'Lower Corner' on every axis; axis " +
                        std::to_string(a) + " has " + std::to_string(s.lower[a]) + " and " + std::to_string(s.upper[a]));
 }
+
+// Particles outside the Domain are removed at the first rebuild: a terrain
+// (its walls and dummies included) must lie inside it.
+template <int Dim>
+void requireTerrainInsideDomain(const TerrainLattice<Dim>& terrain, const DomainSettings<Dim>& s)
+{
+  for (int a = 0; a < Dim; ++a)
+    if (terrain.lower()[a] < s.lower[a] || terrain.upper()[a] > s.upper[a])
+      throw InputError("Nami/Domain: 'Lower Corner' and 'Upper Corner' on axis " + std::to_string(a) + " (" +
+                       std::to_string(s.lower[a]) + " to " + std::to_string(s.upper[a]) +
+                       ") do not hold the terrain scene, whose particles fill " + std::to_string(terrain.lower()[a]) +
+                       " to " + std::to_string(terrain.upper()[a]) +
+                       " (footprint, the walls around it and the dummies under the bed); accepted: a Domain holding "
+                       "it");
+}
 }  // namespace
 
 template <int Dim>
@@ -50,7 +65,8 @@ Preflight<Dim> preflight(const Teuchos::Comm<int>& comm, const Teuchos::Paramete
         "pressure has zero mean (doc/theory.md), so clamping would cut off its negative half; accepted: "
         "false");
   requireExtraParticlesInside<Dim>(sceneList, p.domain.lower, p.domain.upper);
-  p.scene = sceneLayout<Dim>(sceneList, kernel);
+  p.scene = sceneLayout<Dim>(comm, sceneList, kernel);
+  if (p.scene.terrain) requireTerrainInsideDomain(*p.scene.terrain, p.domain);
   if (stepping) {  // only a time-stepping run has probes and writes output
     requireProbesPlaced<Dim>(input.sublist("Probes"), p.scene, p.domain);
     requireOutputDirectoryUsable(input.sublist("Output").get<std::string>("Directory"));

@@ -43,7 +43,7 @@ void checkLayoutIsTheScene(const Teuchos::ParameterList& given, GlobalId extras,
   const Teuchos::ParameterList scene = testing::validatedScene(given, Dim);
   const double dx = particleSpacing(scene);
   const Kernel<Dim> kernel(KernelType::WendlandC2, 1.5 * dx);
-  const SceneLayout<Dim> layout = sceneLayout<Dim>(scene, kernel);
+  const SceneLayout<Dim> layout = sceneLayout<Dim>(*comm, scene, kernel);
   const auto all = testing::gatherScene(*buildScene<Dim>(comm, scene, kernel));
 
   ParticleCounts built;
@@ -92,7 +92,8 @@ TEUCHOS_UNIT_TEST(SceneLayout, DropIsTheBuiltScene)
 TEUCHOS_UNIT_TEST(SceneLayout, SolidsOfTheTank)
 {
   const Teuchos::ParameterList scene = testing::validatedScene(tankWithObstacle<2>(), 2);
-  const SceneLayout<2> layout = sceneLayout<2>(scene, Kernel<2>(KernelType::WendlandC2, 0.075));
+  const SceneLayout<2> layout =
+      sceneLayout<2>(*Teuchos::DefaultComm<int>::getComm(), scene, Kernel<2>(KernelType::WendlandC2, 0.075));
   const double margin = 0.025;
   // On the faces (the sensors' place) and in the fluid: no solid.
   for (const Point<2>& p : {Point<2>{1.6, 0.1}, Point<2>{0.0, 0.5}, Point<2>{0.5, 0.0}, Point<2>{0.9, 0.1},

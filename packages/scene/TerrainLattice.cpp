@@ -1,0 +1,189 @@
+#include "scene/TerrainLattice.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <string>
+
+#include <Teuchos_CommHelpers.hpp>
+
+#include "core/AgreedError.hpp"
+#include "input/InputValidation.hpp"
+#include "input/ValueText.hpp"
+#include "scene/TerrainBed.hpp"
+#include "terrain/RasterError.hpp"
+
+namespace nami {
+
+namespace {
+const std::string path = "Nami/Scene/Terrain/";
+
+// The first level k with SWL + (k + 1/2) dx >= z: the nodes from it up lie at or above z.
+int firstLevelAbove(double z, double stillWater, double dx)
+{
+  return static_cast<int>(std::ceil((z - stillWater) / dx - 0.5 - 1e-9));
+}
+
+// A neighbour column at horizontal offset (di, dj) in spacings, and the
+// levels below a node above the bed that lie within L of it: floor(sqrt(L^2 - r^2)).
+struct Neighbour {
+  int di = 0, dj = 0;
+  int depth = 0;
+};
+
+std::vector<Neighbour> neighbourhood(int dim, int layers)
+{
+  std::vector<Neighbour> n;
+  const int reachJ = dim == 3 ? layers : 0;
+  for (int dj = -reachJ; dj <= reachJ; ++dj)
+    for (int di = -layers; di <= layers; ++di) {
+      const int r2 = di * di + dj * dj;
+      if (r2 > layers * layers) continue;
+      n.push_back({di, dj, static_cast<int>(std::floor(std::sqrt(static_cast<double>(layers * layers - r2)) + 1e-9))});
+    }
+  return n;
+}
+}  // namespace
+
+template <int Dim>
+Point<Dim - 1> TerrainLattice<Dim>::centre(long long c) const
+{
+  Point<Dim - 1> h{};
+  for (int a = 0; a + 1 < Dim; ++a) {
+    const long long i = c % shape_[a];
+    c /= shape_[a];
+    h[a] = footLower_[a] + (static_cast<double>(i - layers_) + 0.5) * dx_;
+  }
+  return h;
+}
+
+template <int Dim>
+TerrainLattice<Dim>::TerrainLattice(const Teuchos::Comm<int>& comm, const TerrainSettings<Dim>& settings, double dx,
+                                    int layers, const SurfaceElevation<Dim>& surface)
+    : dx_(dx), stillWater_(settings.stillWaterLevel), layers_(layers)
+{
+  TerrainBed<Dim> bed(settings);
+  footLower_ = bed.lower();
+  footUpper_ = bed.upper();
+  std::array<long long, Dim - 1> inner{};
+  long long total = 1;
+  for (int a = 0; a + 1 < Dim; ++a) {
+    inner[a] = static_cast<long long>(std::floor((footUpper_[a] - footLower_[a]) / dx + 1e-9));
+    if (inner[a] < 1)
+      throw InputError("parameters '" + path + "Crop Lower' and '" + path + "Crop Upper': the footprint is " +
+                       numberText(footUpper_[a] - footLower_[a]) + " wide on axis " + std::to_string(a) +
+                       ", less than one 'Nami/Scene/Particle Spacing' (" + numberText(dx) +
+                       "); accepted: a footprint at least one spacing wide");
+    shape_[a] = inner[a] + 2 * layers;
+    total *= shape_[a];
+  }
+  const long long rank = comm.getRank(), size = comm.getSize();
+  column0_ = total * rank / size;
+  column1_ = total * (rank + 1) / size;
+  const long long rowStride = Dim == 3 ? shape_[0] : 1;
+  const long long reach = static_cast<long long>(layers) * (rowStride + (Dim == 3 ? 1 : 0));
+  const long long halo0 = std::max(0LL, column0_ - reach), halo1 = std::min(total, column1_ + reach);
+  const int wallLevel = firstLevelAbove(settings.wallTop, stillWater_, dx);
+  const auto around = neighbourhood(Dim, layers);
+
+  // The index of column c along each axis, and whether it lies in the footprint.
+  auto indexOf = [&](long long c, std::array<long long, Dim - 1>& i) {
+    bool in = true;
+    for (int a = 0; a + 1 < Dim; ++a) {
+      i[a] = c % shape_[a];
+      c /= shape_[a];
+      in = in && i[a] >= layers && i[a] < layers + inner[a];
+    }
+    return in;
+  };
+
+  std::string error;
+  double lowestBed = HUGE_VAL;
+  int lowLevel = std::numeric_limits<int>::max(), topLevel = std::numeric_limits<int>::min();
+  try {
+    std::vector<int> kb;  // k_b of the halo columns [halo0, halo1)
+    if (column0_ < column1_) {
+      Point<Dim - 1> lo = centre(halo0), hi = centre(halo1 - 1);
+      if (Dim == 3) {  // the halo spans whole rows
+        lo[0] = centre(0)[0];
+        hi[0] = centre(shape_[0] - 1)[0];
+      }
+      bed.load(lo, hi);
+      kb.resize(static_cast<std::size_t>(halo1 - halo0));
+      std::array<long long, Dim - 1> i{};
+      for (long long c = halo0; c < halo1; ++c) {
+        const bool in = indexOf(c, i);
+        int& k = kb[static_cast<std::size_t>(c - halo0)];
+        if (!in && settings.sideWalls) {
+          k = wallLevel;
+          continue;
+        }
+        const Point<Dim - 1> h = centre(c);
+        const double b = bed.elevation(h);  // beyond the footprint: at the nearest footprint point
+        if (std::isnan(b))
+          throw InputError("parameter '" + path + "File' = '" + settings.file + "': NODATA under the footprint at " +
+                           bed.rasterText(h) +
+                           " (raster coordinates); accepted: a crop ('Crop Lower', 'Crop Upper') whose bed has data "
+                           "at every node it interpolates");
+        k = firstLevelAbove(b, stillWater_, dx);
+        if (in && c >= column0_ && c < column1_) lowestBed = std::min(lowestBed, b);
+      }
+    }
+    cols_.resize(static_cast<std::size_t>(column1_ - column0_));
+    std::array<long long, Dim - 1> i{};
+    for (long long c = column0_; c < column1_; ++c) {
+      const bool in = indexOf(c, i);
+      Column& col = cols_[static_cast<std::size_t>(c - column0_)];
+      col.bed = kb[static_cast<std::size_t>(c - halo0)];
+      col.low = col.bed;
+      col.wallFrom = col.bed - 1;
+      for (const Neighbour& n : around) {
+        const long long ni = i[0] + n.di, nj = (Dim == 3 ? i[Dim - 2] : 0) + n.dj;
+        if (ni < 0 || ni >= shape_[0] || nj < 0 || (Dim == 3 && nj >= shape_[Dim - 2])) continue;
+        const int nb = kb[static_cast<std::size_t>(c + n.di + n.dj * rowStride - halo0)];
+        col.low = std::min(col.low, nb - n.depth);
+        if (std::abs(n.di) + std::abs(n.dj) == 1) col.wallFrom = std::min(col.wallFrom, nb);
+      }
+      col.wallFrom = std::max(col.wallFrom, col.low);
+      col.surface = col.bed;
+      if (in) col.surface = std::max(col.bed, firstLevelAbove(surface(centre(c)), stillWater_, dx));
+      local_.dummy += std::max(0, std::min(col.wallFrom, col.bed) - col.low);
+      local_.wall += std::max(0, col.bed - col.wallFrom);
+      local_.fluid += col.surface - col.bed;
+      lowLevel = std::min(lowLevel, col.low);
+      topLevel = std::max(topLevel, std::max(col.surface, std::max(col.bed, col.low)));
+    }
+  } catch (const RasterError& e) {
+    error = "parameter '" + path + "File' = '" + settings.file + "': " + e.what();
+  } catch (const InputError& e) {
+    error = e.what();
+  }
+  error = agreedError(comm, error);
+  if (!error.empty()) throw InputError(error);
+
+  GlobalId mine[3] = {local_.fluid, local_.wall, local_.dummy}, all[3] = {0, 0, 0}, upTo = 0;
+  Teuchos::reduceAll(comm, Teuchos::REDUCE_SUM, 3, mine, all);
+  global_ = {all[0], all[1], all[2]};
+  const GlobalId count = local_.total();
+  Teuchos::scan(comm, Teuchos::REDUCE_SUM, 1, &count, &upTo);
+  firstId_ = upTo - count;
+  double lowest = HUGE_VAL;
+  Teuchos::reduceAll(comm, Teuchos::REDUCE_MIN, 1, &lowestBed, &lowest);
+  if (global_.fluid == 0)
+    throw InputError("parameter '" + path + "Still Water Level' = " + numberText(stillWater_) +
+                     " leaves no lattice node of the footprint under water (its lowest bed lies at " +
+                     numberText(lowest) + ", local elevation); accepted: a level at least half a " +
+                     "'Nami/Scene/Particle Spacing' above some of the bed");
+  int levels[2] = {-lowLevel, topLevel}, globalLevels[2] = {0, 0};
+  Teuchos::reduceAll(comm, Teuchos::REDUCE_MAX, 2, levels, globalLevels);
+  for (int a = 0; a + 1 < Dim; ++a) {
+    lower_[a] = footLower_[a] - layers * dx;
+    upper_[a] = footLower_[a] + static_cast<double>(inner[a] + layers) * dx;
+  }
+  lower_[Dim - 1] = stillWater_ - globalLevels[0] * dx;
+  upper_[Dim - 1] = stillWater_ + globalLevels[1] * dx;
+}
+
+NAMI_INSTANTIATE_FOR_DIMENSIONS(TerrainLattice)
+
+}  // namespace nami

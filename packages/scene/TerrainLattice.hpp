@@ -1,0 +1,117 @@
+#pragma once
+// The particles of a terrain scene on the lattice of spacing dx: lattice
+// columns at the horizontal positions lower + (i + 1/2) dx of the footprint,
+// nodes at heights z_k = SWL + (k + 1/2) dx, so that the still water surface
+// lies half a spacing above the top fluid nodes as in a Tank.
+//
+// With b the bed elevation at a column (TerrainBed), its nodes with
+// z_k >= b are above the bed, and k_b is the lowest of them. A node below the
+// bed is solid when some node above the bed, in any column, lies within
+// T = Wall Layers dx of it (distance on the lattice, <= T): every lattice node
+// within the kernel support (<= T) of a node where fluid can be is then
+// solid, on flat beds, steep slopes and vertical faces alike, and the solid
+// nodes of a column are the contiguous range [k_low, k_b), with
+//   k_low = min over columns c' with r^2 <= L^2 of  k_b(c') - floor(sqrt(L^2 - r^2)),
+// r the horizontal offset of c' in spacings and L = Wall Layers. A solid node
+// next to a node above the bed (up, or sideways along an axis) is of kind
+// Wall, the others Dummy. Fluid fills the nodes of the footprint's columns
+// from k_b up to below the surface elevation eta(x) (the Still Water Level,
+// or any surface function).
+//
+// A ring of L columns surrounds the footprint: with Side Walls, its columns'
+// "bed" is Wall Top (a vertical wall L dx thick, by the same rule); without,
+// the bed of the nearest footprint point continues there (solid only), so
+// that fluid at the footprint's edge still sees a full floor.
+//
+// Columns are numbered in one global order (axis 0 fastest, ring included);
+// each rank takes a contiguous range of them and reads only the bed window
+// its columns and their neighbours within L need. IDs follow the columns, and
+// in a column k upwards (Dummy, Wall, Fluid), from an exclusive scan of the
+// ranks' counts: the same at any rank count.
+#include <functional>
+#include <vector>
+
+#include <Teuchos_Comm.hpp>
+
+#include "core/ParticleSet.hpp"
+#include "scene/TerrainParameters.hpp"
+
+namespace nami {
+
+/// The surface elevation (local z) the fill reaches at a horizontal position.
+template <int Dim>
+using SurfaceElevation = std::function<double(const Point<Dim - 1>&)>;
+
+template <int Dim>
+class TerrainLattice {
+ public:
+  struct Counts {
+    GlobalId fluid = 0, wall = 0, dummy = 0;
+    GlobalId total() const { return fluid + wall + dummy; }
+  };
+
+  /// Collective. `layers` is L (>= 1). Throws the same InputError on every
+  /// rank for an unreadable file or window (naming 'Nami/Scene/Terrain/File'
+  /// and the line), NODATA under the footprint, a footprint narrower than one
+  /// spacing, and still water below every bed point.
+  TerrainLattice(const Teuchos::Comm<int>& comm, const TerrainSettings<Dim>& settings, double dx, int layers,
+                 const SurfaceElevation<Dim>& surface);
+
+  /// Over all ranks.
+  const Counts& counts() const { return global_; }
+  /// This rank's particles: IDs [firstId(), firstId() + localCount()).
+  GlobalId firstId() const { return firstId_; }
+  GlobalId localCount() const { return local_.total(); }
+  /// Lattice columns per horizontal axis, ring included, and this rank's range of them.
+  const std::array<long long, Dim - 1>& columns() const { return shape_; }
+  long long firstColumn() const { return column0_; }
+  long long endColumn() const { return column1_; }
+  /// Where the particles lie (half a spacing around every one), over all ranks.
+  const Point<Dim>& lower() const { return lower_; }
+  const Point<Dim>& upper() const { return upper_; }
+  /// The footprint (local coordinates) and the lowest bed on it.
+  const Point<Dim - 1>& footprintLower() const { return footLower_; }
+  const Point<Dim - 1>& footprintUpper() const { return footUpper_; }
+  double spacing() const { return dx_; }
+
+  /// Calls emit(position, kind) for this rank's particles in ID order.
+  template <class Emit>
+  void forEachParticle(Emit&& emit) const
+  {
+    for (std::size_t c = 0; c < cols_.size(); ++c) {
+      const Column& col = cols_[c];
+      Point<Dim> x{};
+      const Point<Dim - 1> h = centre(column0_ + static_cast<long long>(c));
+      for (int a = 0; a + 1 < Dim; ++a) x[a] = h[a];
+      for (int k = col.low; k < col.surface; ++k) {
+        x[Dim - 1] = level(k);
+        emit(x, k < col.wallFrom ? ParticleKind::Dummy : k < col.bed ? ParticleKind::Wall : ParticleKind::Fluid);
+      }
+    }
+  }
+
+  /// Horizontal centre of global column `c`, and the height of level k.
+  Point<Dim - 1> centre(long long c) const;
+  double level(int k) const { return stillWater_ + (k + 0.5) * dx_; }
+
+ private:
+  struct Column {
+    int low = 0;       ///< first solid level
+    int wallFrom = 0;  ///< first Wall level (below: Dummy)
+    int bed = 0;       ///< k_b: first level above the bed (from here: Fluid)
+    int surface = 0;   ///< first level above the fluid (= bed where none)
+  };
+
+  double dx_;
+  double stillWater_;
+  int layers_;
+  std::array<long long, Dim - 1> shape_{};
+  Point<Dim - 1> footLower_{}, footUpper_{};
+  long long column0_ = 0, column1_ = 0;
+  std::vector<Column> cols_;
+  Counts local_, global_;
+  GlobalId firstId_ = 0;
+  Point<Dim> lower_{}, upper_{};
+};
+
+}  // namespace nami

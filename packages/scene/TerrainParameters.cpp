@@ -1,0 +1,128 @@
+#include "scene/TerrainParameters.hpp"
+
+#include <limits>
+
+#include "input/InputValidation.hpp"
+#include "input/ParameterSpec.hpp"
+#include "input/ValueText.hpp"
+
+namespace nami {
+
+namespace {
+const std::string path = "Nami/Scene/Terrain/";
+
+std::vector<double> numbersOf(const Teuchos::ParameterList& list, const std::string& name)
+{
+  const auto a = list.get<Teuchos::Array<double>>(name);
+  return std::vector<double>(a.begin(), a.end());
+}
+
+void requireLength(const std::vector<double>& v, const std::string& name, std::size_t n, const std::string& what)
+{
+  if (!v.empty() && v.size() != n)
+    throw InputError("parameter '" + path + name + "' has " + std::to_string(v.size()) +
+                     " numbers; accepted: none or " + std::to_string(n) + " (" + what + ")");
+}
+}  // namespace
+
+void declareTerrainParameters(Teuchos::ParameterList& scene, int dim)
+{
+  const double big = std::numeric_limits<double>::max();
+  auto& t = addSublist(scene, "Terrain",
+                       "A bed from an elevation raster or a deck profile, still water above it, wall and dummy "
+                       "particles below it (Type = Terrain; the last axis is up; doc/theory.md, Terrain walls)");
+  addString(t, "File", "",
+            "Elevation raster (ESRI ASCII .asc, regular XYZ text, or any GDAL raster); empty with Profile = Deck");
+  addEnum(t, "Format", "Auto", {"Auto", "ESRI ASCII", "XYZ", "GDAL"},
+          "Format of File; Auto: by extension (.asc ESRI ASCII; .xyz, .txt, .csv, .dat XYZ; else GDAL)");
+  addBool(t, "Depth Positive Down", false,
+          "Whether the values are depths below still water (positive down), as the NTHMP Monai file stores them");
+  addNumber(t, "Vertical Scale", 1.0, 1e-12, 1e12, "Factor on the values (after the sign of Depth Positive Down)");
+  addPointList(t, "Crop Lower", Teuchos::Array<double>(), dim - 1,
+               "Lower corner of the footprint, horizontal raster coordinates (Dimension - 1 numbers; along the "
+               "profile in 2D); empty = the whole raster or profile");
+  addPointList(t, "Crop Upper", Teuchos::Array<double>(), dim - 1, "Upper corner of the footprint (as Crop Lower)");
+  addPointList(t, "Offset", Teuchos::Array<double>(), dim,
+               "Subtracted from raster coordinates (Dimension numbers, the last one from the scaled elevation): "
+               "the raster point that becomes the scene's origin; empty = none");
+  addNumber(t, "Still Water Level", 0.0, -big, big, "Elevation of the still water surface (m, local)");
+  addEnum(t, "Profile", "Deck", {"Deck", "Raster Row", "Raster Column"},
+          "2D only: the bed along Profile X / Profile Z (Deck), or along one raster row (constant y) or column "
+          "(constant x) of File");
+  addNumber(t, "Profile Position", 0.0, -big, big,
+            "2D raster profile: raster y of the row or x of the column (interpolated between raster lines)");
+  addPointList(t, "Profile X", Teuchos::Array<double>(), 1,
+               "2D deck profile: strictly increasing horizontal positions of the bed's vertices (raster units)");
+  addPointList(t, "Profile Z", Teuchos::Array<double>(), 1,
+               "2D deck profile: bed elevation at each Profile X (raster units, as File's values)");
+  addInteger(t, "Wall Layers", 0, 0, 20,
+             "Thickness of the solid under the bed in particle spacings, measured as distance from the nearest "
+             "lattice node above the bed; 0 = as many as fill the kernel support");
+  addBool(t, "Side Walls", false,
+          "Close the footprint with vertical walls (Wall Layers thick) on every side, up to Wall Top");
+  addNumber(t, "Wall Top", 0.0, -big, big, "Elevation of the side walls' top (m, local); above Still Water Level");
+}
+
+template <int Dim>
+TerrainSettings<Dim> terrainFromParameters(const Teuchos::ParameterList& t)
+{
+  TerrainSettings<Dim> s;
+  s.file = t.get<std::string>("File");
+  s.format = t.get<std::string>("Format");
+  s.verticalFactor = (t.get<bool>("Depth Positive Down") ? -1.0 : 1.0) * t.get<double>("Vertical Scale");
+  const auto lo = numbersOf(t, "Crop Lower"), hi = numbersOf(t, "Crop Upper"), off = numbersOf(t, "Offset");
+  requireLength(lo, "Crop Lower", Dim - 1, "horizontal raster coordinates");
+  requireLength(hi, "Crop Upper", Dim - 1, "horizontal raster coordinates");
+  requireLength(off, "Offset", Dim, "horizontal raster coordinates, then elevation");
+  if (lo.empty() != hi.empty())
+    throw InputError("parameters '" + path + "Crop Lower' and '" + path +
+                     "Crop Upper': one is given, the other not; accepted: both or neither");
+  s.hasCrop = !lo.empty();
+  for (int a = 0; a + 1 < Dim && s.hasCrop; ++a) {
+    s.cropLower[a] = lo[a];
+    s.cropUpper[a] = hi[a];
+    if (!(hi[a] > lo[a]))
+      throw InputError("parameter '" + path + "Crop Upper' = " + numberText(hi[a]) + " on axis " + std::to_string(a) +
+                       " is not above 'Crop Lower' = " + numberText(lo[a]) + "; accepted: Upper > Lower on every axis");
+  }
+  for (int a = 0; a < Dim && !off.empty(); ++a) s.offset[a] = off[a];
+  s.stillWaterLevel = t.get<double>("Still Water Level");
+  const std::string profile = t.get<std::string>("Profile");
+  s.profile = profile == "Deck"         ? ProfileSource::Deck
+              : profile == "Raster Row" ? ProfileSource::RasterRow
+                                        : ProfileSource::RasterColumn;
+  if (Dim == 3) s.profile = ProfileSource::RasterRow;  // unused in 3D: the raster is the bed
+  s.profilePosition = t.get<double>("Profile Position");
+  s.profileX = numbersOf(t, "Profile X");
+  s.profileZ = numbersOf(t, "Profile Z");
+  s.wallLayers = t.get<int>("Wall Layers");
+  s.sideWalls = t.get<bool>("Side Walls");
+  s.wallTop = t.get<double>("Wall Top");
+  const bool deckProfile = Dim == 2 && s.profile == ProfileSource::Deck;
+  if (deckProfile) {
+    if (s.profileX.size() < 2)
+      throw InputError("parameter '" + path + "Profile X' has " + std::to_string(s.profileX.size()) +
+                       " numbers; accepted with Profile = Deck: at least 2, strictly increasing");
+    if (s.profileZ.size() != s.profileX.size())
+      throw InputError("parameter '" + path + "Profile Z' has " + std::to_string(s.profileZ.size()) +
+                       " numbers; accepted: as many as Profile X (" + std::to_string(s.profileX.size()) + ")");
+    for (std::size_t k = 1; k < s.profileX.size(); ++k)
+      if (!(s.profileX[k] > s.profileX[k - 1]))
+        throw InputError("parameter '" + path + "Profile X': entry " + std::to_string(k) + " (" +
+                         numberText(s.profileX[k]) + ") does not exceed entry " + std::to_string(k - 1) + " (" +
+                         numberText(s.profileX[k - 1]) + "); accepted: strictly increasing positions");
+  } else if (s.file.empty()) {
+    throw InputError("parameter '" + path + "File' is empty; accepted: the path of an elevation raster" +
+                     std::string(Dim == 2 ? " (or Profile = Deck with Profile X and Profile Z)" : ""));
+  }
+  if (s.sideWalls && !(s.wallTop > s.stillWaterLevel))
+    throw InputError("parameter '" + path + "Wall Top' = " + numberText(s.wallTop) +
+                     " is not above 'Still Water Level' = " + numberText(s.stillWaterLevel) +
+                     "; accepted with Side Walls = true: a Wall Top above the water");
+  return s;
+}
+
+template TerrainSettings<2> terrainFromParameters<2>(const Teuchos::ParameterList&);
+template TerrainSettings<3> terrainFromParameters<3>(const Teuchos::ParameterList&);
+
+}  // namespace nami

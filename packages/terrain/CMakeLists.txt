@@ -1,0 +1,10 @@
+set(terrain_sources EsriAsciiGrid.cpp RasterFile.cpp RasterGrid.cpp TextNumbers.cpp XyzGrid.cpp)
+if(NAMI_WITH_GDAL)
+  list(APPEND terrain_sources GdalRaster.cpp)
+endif()
+nami_add_package(terrain SOURCES ${terrain_sources})
+if(NAMI_WITH_GDAL)
+  # Private: no public header includes GDAL's, so consumers need not find it.
+  target_link_libraries(nami_terrain PRIVATE GDAL::GDAL)
+  target_compile_definitions(nami_terrain PRIVATE NAMI_WITH_GDAL)
+endif()
