@@ -102,6 +102,13 @@ void TerrainBed<Dim>::load(const Horizontal& lo, const Horizontal& hi)
   else
     w = coveringWindow(g, settings_.profilePosition, settings_.profilePosition, l[0], h[0]);
   window_ = file_->read(w);
+  for (long long j = w.row0; j < w.row0 + w.rows; ++j)
+    for (long long i = w.column0; i < w.column0 + w.columns; ++i)
+      if (std::isnan(window_.at(i, j)))
+        throw InputError("parameter '" + path + "File' = '" + settings_.file + "': NODATA at the node (" +
+                         numberText(g.x(i)) + ", " + numberText(g.y(j)) +
+                         ") under the footprint (raster coordinates); accepted: a crop ('Crop Lower', 'Crop Upper') "
+                         "whose nodes all have data");
 }
 
 template <int Dim>

@@ -30,11 +30,11 @@ class TerrainBed {
   const Horizontal& upper() const { return upper_; }
 
   /// Reads the window of the raster covering the local box [lo, hi] clipped
-  /// to the footprint (nothing for a deck profile). Throws RasterError.
+  /// to the footprint (nothing for a deck profile). Throws RasterError, and
+  /// InputError naming 'Nami/Scene/Terrain/File' for a NODATA node in it.
   void load(const Horizontal& lo, const Horizontal& hi);
 
-  /// z_b at h (local), h clamped to the footprint; NaN where a NODATA node
-  /// takes part. Needs load() of a box holding h.
+  /// z_b at h (local), h clamped to the footprint. Needs load() of a box holding h.
   double elevation(Horizontal h) const;
 
   /// "(x, y)" of a local point in raster coordinates, for messages.

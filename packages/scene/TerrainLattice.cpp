@@ -120,11 +120,6 @@ TerrainLattice<Dim>::TerrainLattice(const Teuchos::Comm<int>& comm, const Terrai
         }
         const Point<Dim - 1> h = centre(c);
         const double b = bed.elevation(h);  // beyond the footprint: at the nearest footprint point
-        if (std::isnan(b))
-          throw InputError("parameter '" + path + "File' = '" + settings.file + "': NODATA under the footprint at " +
-                           bed.rasterText(h) +
-                           " (raster coordinates); accepted: a crop ('Crop Lower', 'Crop Upper') whose bed has data "
-                           "at every node it interpolates");
         k = firstLevelAbove(b, stillWater_, dx);
         if (in && c >= column0_ && c < column1_) lowestBed = std::min(lowestBed, b);
       }

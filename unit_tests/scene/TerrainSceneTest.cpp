@@ -1,0 +1,305 @@
+// Particles on terrain (Scene/Type = Terrain): a 2D profile and a 3D raster,
+// each with a flat stretch, a 45-degree slope and a near-vertical face.
+// Checked against the bed computed here from the same function: no fluid
+// particle below the bed and fluid on every lattice node between the bed and
+// the still water; watertight walls (every lattice node below the bed within
+// the kernel support of a lattice node above it, where fluid can be, holds a
+// wall or dummy particle); Wall on the solid nodes next to a node above the
+// bed, Dummy on the others; the layout's counts (the memory estimate) those
+// of the built particles; and the same IDs, kinds and positions, bit for
+// bit, as the scene built by one rank alone.
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <map>
+#include <string>
+#include <tuple>
+
+#include <Teuchos_DefaultComm.hpp>
+#include <Teuchos_UnitTestHarness.hpp>
+
+#include "SceneTestSupport.hpp"
+#include "scene/SceneLayout.hpp"
+
+namespace {
+using namespace nami;
+using testing::numbers;
+
+// The still water level is no whole number of half spacings from the bed's kinks: no node lies on the bed.
+constexpr double dx = 0.05, stillWater = 0.063, wallTop = 0.15;
+
+// The bed of both scenes along x (raster coordinates less the offset): flat
+// at -0.3 to x = 0.2, up at 45 degrees to 0 at x = 0.5, down a face of slope
+// 12.5 (85 degrees) to -0.25 at x = 0.52, flat beyond; in 3D tilted by 0.1 y.
+double bedProfile(double x)
+{
+  if (x <= 0.2) return -0.3;
+  if (x <= 0.5) return -0.3 + (x - 0.2);
+  if (x <= 0.52) return -12.5 * (x - 0.5);
+  return -0.25;
+}
+
+const double offsetX = 1000.0, offsetY = 2000.0;  // large raster coordinates, made local by Offset
+
+// The 3D raster as an ESRI ASCII grid at 0.02 m: the kinks of bedProfile lie
+// on nodes, so bilinear interpolation of the nodes is the function itself.
+std::string writeRaster(int nodataI = -1)
+{
+  const int columns = 41, rows = 16;
+  const std::string path =
+      "terrain_scene_" + std::to_string(Teuchos::DefaultComm<int>::getComm()->getRank()) + "_bed.asc";
+  std::ofstream out(path);
+  char text[64];
+  out << "ncols " << columns << "\nnrows " << rows << "\nxllcenter " << offsetX << "\nyllcenter " << offsetY
+      << "\ncellsize 0.02\nNODATA_value -9999\n";
+  for (int j = rows - 1; j >= 0; --j) {
+    for (int i = 0; i < columns; ++i) {
+      std::snprintf(text, sizeof text, " %.17g", i == nodataI ? -9999.0 : bedProfile(0.02 * i) + 0.1 * (0.02 * j));
+      out << text;
+    }
+    out << "\n";
+  }
+  return path;
+}
+
+Teuchos::ParameterList terrainScene(int dim, const std::string& file)
+{
+  Teuchos::ParameterList scene("Scene");
+  scene.set("Type", std::string("Terrain"));
+  scene.set("Particle Spacing", dx);
+  auto& t = scene.sublist("Terrain");
+  if (dim == 2) {
+    t.set("Profile X", numbers({0.0, 0.2, 0.5, 0.52, 0.8}));
+    t.set("Profile Z", numbers({-0.3, -0.3, 0.0, -0.25, -0.25}));
+  } else {
+    t.set("File", file);
+    t.set("Offset", numbers({offsetX, offsetY, 0.0}));
+  }
+  t.set("Still Water Level", stillWater);
+  t.set("Side Walls", true);
+  t.set("Wall Top", wallTop);
+  return scene;
+}
+
+template <int Dim>
+double bedAt(const Point<Dim>& x)
+{
+  return bedProfile(x[0]) + (Dim == 3 ? 0.1 * x[1] : 0.0);
+}
+
+constexpr int layers = 3;  // ceil(support / dx) with h = 1.5 dx, Wendland C2 (support 2h)
+
+template <int Dim>
+using Node = std::array<long long, Dim>;
+
+template <int Dim>
+void checkTerrainScene(const Teuchos::ParameterList& given, Teuchos::FancyOStream& out, bool& success)
+{
+  auto comm = Teuchos::DefaultComm<int>::getComm();
+  const Teuchos::ParameterList scene = testing::validatedScene(given, Dim);
+  const Kernel<Dim> kernel(KernelType::WendlandC2, 1.5 * dx);
+  const double support = kernel.support();
+  const SceneLayout<Dim> layout = sceneLayout<Dim>(*comm, scene, kernel);
+  const auto all = testing::gatherScene(*buildScene<Dim>(comm, scene, kernel));
+
+  // The footprint [0, 0.8] x [0, 0.3] holds 16 x 6 columns, the walls 3 more on every side.
+  const std::array<long long, 2> columns{16, 6};
+  auto position = [&](const Node<Dim>& n) {
+    Point<Dim> x{};
+    for (int a = 0; a + 1 < Dim; ++a) x[a] = (static_cast<double>(n[a]) + 0.5) * dx;
+    x[Dim - 1] = stillWater + (static_cast<double>(n[Dim - 1]) + 0.5) * dx;
+    return x;
+  };
+  auto inFootprint = [&](const Node<Dim>& n) {
+    for (int a = 0; a + 1 < Dim; ++a)
+      if (n[a] < 0 || n[a] >= columns[a]) return false;
+    return true;
+  };
+  auto inGrid = [&](const Node<Dim>& n) {
+    for (int a = 0; a + 1 < Dim; ++a)
+      if (n[a] < -layers || n[a] >= columns[a] + layers) return false;
+    return true;
+  };
+  // Above the bed: where fluid can be (the walls' bed is their top).
+  auto aboveBed = [&](const Node<Dim>& n) {
+    const Point<Dim> x = position(n);
+    return x[Dim - 1] >= (inFootprint(n) ? bedAt<Dim>(x) : wallTop);
+  };
+
+  std::map<Node<Dim>, ParticleKind> occupied;
+  ParticleCounts built;
+  int offLattice = 0, fluidBelowBed = 0;
+  for (const auto& row : all.rows) {
+    Node<Dim> n{};
+    for (int a = 0; a + 1 < Dim; ++a) n[a] = std::llround(row.x[a] / dx - 0.5);
+    n[Dim - 1] = std::llround((row.x[Dim - 1] - stillWater) / dx - 0.5);
+    const Point<Dim> p = position(n);
+    for (int a = 0; a < Dim; ++a) offLattice += std::abs(p[a] - row.x[a]) > 1e-9;
+    const auto kind = static_cast<ParticleKind>(static_cast<int>(row.kind));
+    occupied[n] = kind;
+    if (kind == ParticleKind::Fluid) {
+      ++built.fluid;
+      fluidBelowBed += !aboveBed(n) || !inFootprint(n);
+    } else {
+      (kind == ParticleKind::Wall ? built.wall : built.dummy) += 1;
+    }
+  }
+  TEST_EQUALITY_CONST(offLattice, 0);
+  TEST_EQUALITY(static_cast<std::size_t>(occupied.size()), all.rows.size());  // one particle per node
+  TEST_EQUALITY_CONST(fluidBelowBed, 0);
+
+  // Every node of the footprint between the bed and the still water is fluid;
+  // within the support of every node above the bed (up to the wall tops),
+  // every node below the bed is solid.
+  const long long lowest = std::llround((-0.3 - stillWater) / dx) - 2 * layers;
+  const long long highest = std::llround((wallTop - stillWater) / dx);
+  long long expectedFluid = 0, holes = 0, checked = 0;
+  Node<Dim> n{};
+  std::array<long long, Dim> from{}, to{};
+  for (int a = 0; a + 1 < Dim; ++a) {
+    from[a] = 0;
+    to[a] = columns[a] - 1;
+  }
+  from[Dim - 1] = lowest;
+  to[Dim - 1] = highest;
+  n = from;
+  while (true) {
+    if (aboveBed(n)) {
+      const bool wet = position(n)[Dim - 1] < stillWater;
+      expectedFluid += wet;
+      if (wet) {
+        auto it = occupied.find(n);
+        holes += it == occupied.end() || it->second != ParticleKind::Fluid;
+      }
+      Node<Dim> d{};
+      d.fill(-layers);
+      while (true) {
+        Node<Dim> s = n;
+        double r2 = 0.0;
+        for (int a = 0; a < Dim; ++a) {
+          s[a] += d[a];
+          r2 += static_cast<double>(d[a] * d[a]) * dx * dx;
+        }
+        if (r2 < support * support && inGrid(s) && !aboveBed(s)) {
+          ++checked;
+          auto it = occupied.find(s);
+          if (it == occupied.end() || it->second == ParticleKind::Fluid) {
+            if (holes < 5) out << "hole below the bed at " << position(s)[0] << ", " << position(s)[Dim - 1] << "\n";
+            ++holes;
+          }
+        }
+        int a = 0;
+        while (a < Dim && ++d[a] > layers) d[a++] = -layers;
+        if (a == Dim) break;
+      }
+    }
+    int a = 0;
+    while (a < Dim && ++n[a] > to[a]) {
+      n[a] = from[a];
+      ++a;
+    }
+    if (a == Dim) break;
+  }
+  out << checked << " solid nodes checked within the support of nodes above the bed; " << holes << " holes\n";
+  TEST_COMPARE(checked, >, 0);
+  TEST_EQUALITY_CONST(holes, 0);
+  TEST_EQUALITY(built.fluid, static_cast<GlobalId>(expectedFluid));
+
+  // Wall: a solid node with a node above the bed next to it along an axis.
+  int wrongKind = 0;
+  for (const auto& [node, kind] : occupied) {
+    if (kind == ParticleKind::Fluid) continue;
+    bool touches = false;
+    for (int a = 0; a < Dim; ++a)
+      for (int s : {-1, 1}) {
+        Node<Dim> m = node;
+        m[a] += s;
+        touches = touches || (inGrid(m) && aboveBed(m));
+      }
+    wrongKind += touches != (kind == ParticleKind::Wall);
+  }
+  TEST_EQUALITY_CONST(wrongKind, 0);
+
+  const ParticleCounts counted = layout.counts();
+  out << "layout: " << counted.fluid << " fluid, " << counted.wall << " wall, " << counted.dummy << " dummy\n";
+  TEST_EQUALITY(counted.fluid, built.fluid);
+  TEST_EQUALITY(counted.wall, built.wall);
+  TEST_EQUALITY(counted.dummy, built.dummy);
+  TEST_EQUALITY(layout.latticeEnd, counted.total());
+
+  // The scene one rank builds alone: the same IDs, kinds and positions.
+  const auto serial = testing::gatherScene(*buildScene<Dim>(testing::selfComm(comm), scene, kernel));
+  TEST_EQUALITY(serial.rows.size(), all.rows.size());
+  int differ = 0;
+  for (std::size_t k = 0; k < std::min(serial.rows.size(), all.rows.size()); ++k)
+    differ += serial.rows[k].id != all.rows[k].id || serial.rows[k].kind != all.rows[k].kind ||
+              serial.rows[k].x != all.rows[k].x || all.rows[k].id != static_cast<GlobalId>(k);
+  TEST_EQUALITY_CONST(differ, 0);
+}
+
+std::string errorOf(int dim, const Teuchos::ParameterList& scene)
+{
+  auto comm = Teuchos::DefaultComm<int>::getComm();
+  try {
+    if (dim == 2)
+      testing::buildTestScene<2>(comm, scene);
+    else
+      testing::buildTestScene<3>(comm, scene);
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+bool has(const std::string& message, const std::string& part)
+{
+  return message.find(part) != std::string::npos;
+}
+}  // namespace
+
+TEUCHOS_UNIT_TEST(TerrainScene, ProfileSlopeAndFace2D)
+{
+  checkTerrainScene<2>(terrainScene(2, ""), out, success);
+}
+
+TEUCHOS_UNIT_TEST(TerrainScene, RasterSlopeAndFace3D)
+{
+  const std::string file = writeRaster();
+  checkTerrainScene<3>(terrainScene(3, file), out, success);
+  std::remove(file.c_str());
+}
+
+TEUCHOS_UNIT_TEST(TerrainScene, BadInputNamesTheParameter)
+{
+  Teuchos::ParameterList decreasing = terrainScene(2, "");
+  decreasing.sublist("Terrain").set("Profile X", numbers({0.0, 0.2, 0.2, 0.52, 0.8}));
+  const std::string notIncreasing = errorOf(2, decreasing);
+  out << notIncreasing << "\n";
+  TEST_ASSERT(has(notIncreasing, "'Nami/Scene/Terrain/Profile X'") && has(notIncreasing, "strictly increasing"));
+
+  Teuchos::ParameterList dry = terrainScene(2, "");
+  dry.sublist("Terrain").set("Still Water Level", -0.4);
+  dry.sublist("Terrain").set("Wall Top", 0.0);
+  const std::string noWater = errorOf(2, dry);
+  out << noWater << "\n";
+  TEST_ASSERT(has(noWater, "'Nami/Scene/Terrain/Still Water Level' = -0.4") && has(noWater, "lowest bed lies at -0.3"));
+
+  const std::string file = writeRaster(20);  // a NODATA column at x = 0.4
+  const std::string nodata = errorOf(3, terrainScene(3, file));
+  out << nodata << "\n";
+  // The message names the lowest failing rank's own file.
+  TEST_ASSERT(has(nodata, "'Nami/Scene/Terrain/File' = 'terrain_scene_") &&
+              has(nodata, "NODATA at the node (1000.4, "));
+  Teuchos::ParameterList cropped = terrainScene(3, file);
+  cropped.sublist("Terrain").set("Crop Lower", numbers({1000.0, 2000.0}));
+  cropped.sublist("Terrain").set("Crop Upper", numbers({1000.3, 2000.3}));  // x < 0.3: clear of the NODATA
+  TEST_EQUALITY(errorOf(3, cropped), "");
+  cropped.sublist("Terrain").set("Crop Upper", numbers({1000.3, 2000.5}));
+  const std::string outside = errorOf(3, cropped);
+  out << outside << "\n";
+  TEST_ASSERT(has(outside, "'Nami/Scene/Terrain/Crop Lower'") && has(outside, "reach outside the raster"));
+  std::remove(file.c_str());
+
+  const std::string missing = errorOf(3, terrainScene(3, "no_such_bed.asc"));
+  TEST_ASSERT(has(missing, "'Nami/Scene/Terrain/File' = 'no_such_bed.asc'") && has(missing, "cannot open"));
+}
