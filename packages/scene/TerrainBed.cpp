@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iomanip>
+#include <sstream>
 
 #include "input/InputValidation.hpp"
 #include "input/ValueText.hpp"
@@ -11,6 +13,14 @@ namespace nami {
 
 namespace {
 const std::string path = "Nami/Scene/Terrain/";
+
+// Ten digits: raster coordinates read 0.35, not 0.35000000000000003.
+std::string coordinateText(double x)
+{
+  std::ostringstream os;
+  os << std::setprecision(10) << x;
+  return os.str();
+}
 
 // The raster's horizontal box along the scene's horizontal axes (raster coordinates).
 template <int Dim>
@@ -33,7 +43,7 @@ template <int Dim>
 std::string text(const Point<Dim - 1>& p)
 {
   std::string t = "(";
-  for (int a = 0; a + 1 < Dim; ++a) t += (a ? ", " : "") + numberText(p[a]);
+  for (int a = 0; a + 1 < Dim; ++a) t += (a ? ", " : "") + coordinateText(p[a]);
   return t + ")";
 }
 }  // namespace
@@ -106,7 +116,7 @@ void TerrainBed<Dim>::load(const Horizontal& lo, const Horizontal& hi)
     for (long long i = w.column0; i < w.column0 + w.columns; ++i)
       if (std::isnan(window_.at(i, j)))
         throw InputError("parameter '" + path + "File' = '" + settings_.file + "': NODATA at the node (" +
-                         numberText(g.x(i)) + ", " + numberText(g.y(j)) +
+                         coordinateText(g.x(i)) + ", " + coordinateText(g.y(j)) +
                          ") under the footprint (raster coordinates); accepted: a crop ('Crop Lower', 'Crop Upper') "
                          "whose nodes all have data");
 }
@@ -137,18 +147,6 @@ double TerrainBed<Dim>::elevation(Horizontal h) const
   else
     raw = window_.bilinear(settings_.profilePosition, h[0]);
   return settings_.verticalFactor * raw - settings_.offset[Dim - 1];
-}
-
-template <int Dim>
-std::string TerrainBed<Dim>::rasterText(const Horizontal& h) const
-{
-  Horizontal r = h;
-  for (int a = 0; a + 1 < Dim; ++a) r[a] += settings_.offset[a];
-  if (Dim == 2 && file_)
-    return settings_.profile == ProfileSource::RasterRow
-               ? "(" + numberText(r[0]) + ", " + numberText(settings_.profilePosition) + ")"
-               : "(" + numberText(settings_.profilePosition) + ", " + numberText(r[0]) + ")";
-  return text<Dim>(r);
 }
 
 NAMI_INSTANTIATE_FOR_DIMENSIONS(TerrainBed)

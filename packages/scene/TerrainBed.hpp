@@ -37,9 +37,6 @@ class TerrainBed {
   /// z_b at h (local), h clamped to the footprint. Needs load() of a box holding h.
   double elevation(Horizontal h) const;
 
-  /// "(x, y)" of a local point in raster coordinates, for messages.
-  std::string rasterText(const Horizontal& h) const;
-
  private:
   double profileElevation(double x) const;
 

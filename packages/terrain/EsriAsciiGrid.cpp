@@ -38,7 +38,7 @@ Header readHeader(TextNumbers& in)
       if (in.words().size() != 2) throw RasterError(in.where() + "a header line must be 'key value'" + accepted);
       const std::string key = lower(in.words()[0]);
       if (keys.count(key)) throw RasterError(in.where() + "'" + in.words()[0] + "' given twice" + accepted);
-      keys[key] = in.number(1);
+      keys[key] = in.number(1, accepted);
     }
     more = in.nextLine();
   }
@@ -100,10 +100,10 @@ RasterWindow readEsriAsciiWindow(const std::string& path, const IndexWindow& win
       const long long i = k % n, j = h.geometry.rows - 1 - k / n;
       if (i < window.column0 || i >= window.column0 + window.columns || j < window.row0 ||
           j >= window.row0 + window.rows) {
-        if (!in.isNumber(w)) in.number(w);  // throws, naming the line
+        if (!in.isNumber(w)) in.number(w, accepted);  // throws, naming the line
         continue;
       }
-      double v = in.number(w);
+      double v = in.number(w, accepted);
       if (h.hasNodata && v == h.nodata) v = std::numeric_limits<double>::quiet_NaN();
       out.values[static_cast<std::size_t>((j - window.row0) * window.columns + (i - window.column0))] = v;
     }

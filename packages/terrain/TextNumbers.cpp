@@ -46,11 +46,12 @@ bool TextNumbers::isNumber(std::size_t k) const
   return k < words_.size() && parse(words_[k], v);
 }
 
-double TextNumbers::number(std::size_t k) const
+double TextNumbers::number(std::size_t k, const std::string& accepted) const
 {
   double v = 0.0;
   if (k >= words_.size() || !parse(words_[k], v))
-    throw RasterError(where() + (k < words_.size() ? "'" + words_[k] + "' is not a number" : "a number is missing"));
+    throw RasterError(where() + (k < words_.size() ? "'" + words_[k] + "' is not a number" : "a number is missing") +
+                      accepted);
   return v;
 }
 

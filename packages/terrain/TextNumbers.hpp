@@ -17,8 +17,8 @@ class TextNumbers {
   long long lineNumber() const { return line_; }
   const std::vector<std::string>& words() const { return words_; }
   /// Word k of the current line as a number; throws RasterError naming the
-  /// file, the line and the word when it is not one.
-  double number(std::size_t k) const;
+  /// file, the line and the word when it is not one, followed by `accepted`.
+  double number(std::size_t k, const std::string& accepted = "") const;
   /// Whether word k reads as a number.
   bool isNumber(std::size_t k) const;
   /// "'path', line N: " for messages.

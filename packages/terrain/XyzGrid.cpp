@@ -24,7 +24,7 @@ void forEachRow(TextNumbers& in, Row&& row)
     if (in.lineNumber() == 1 && !(w.size() == 3 && in.isNumber(0) && in.isNumber(1) && in.isNumber(2))) continue;
     if (w.size() != 3)
       throw RasterError(in.where() + std::to_string(w.size()) + " values where 'x y z' was expected" + accepted);
-    const double x = in.number(0), y = in.number(1), z = in.number(2);
+    const double x = in.number(0, accepted), y = in.number(1, accepted), z = in.number(2, accepted);
     if (!std::isfinite(x) || !std::isfinite(y)) throw RasterError(in.where() + "x and y must be finite" + accepted);
     row(x, y, z);
   }

@@ -157,3 +157,25 @@ foreach(case ${cases_at_3_ranks} output_not_writable output_uncreatable csv_full
                          SKIP_RETURN_CODE 77)
   endforeach()
 endforeach()
+
+# Terrain scenes: a raster that cannot be used, or a bed that holds no water,
+# refused on every rank before anything is built. The decks naming a raster
+# beside them are configured with its absolute path.
+set(NAMI_BAD_INPUTS ${decks})
+foreach(deck terrain_malformed terrain_nodata terrain_crop_outside)
+  configure_file(${decks}/${deck}.xml.in ${CMAKE_CURRENT_BINARY_DIR}/bad_inputs/${deck}.xml @ONLY)
+endforeach()
+set(configured ${CMAKE_CURRENT_BINARY_DIR}/bad_inputs)
+nami_add_parallel_input_error_test(terrain_missing_file ${decks}/terrain_missing_file.xml
+  "'Nami/Scene/Terrain/File' = 'no_such_bathymetry.asc'" "cannot open")
+nami_add_parallel_input_error_test(terrain_malformed ${configured}/terrain_malformed.xml
+  "'Nami/Scene/Terrain/File' = '.*terrain_malformed.asc'" "line 9: '-0.1b' is not a number" "accepted: an ESRI ASCII")
+nami_add_parallel_input_error_test(terrain_nodata ${configured}/terrain_nodata.xml
+  "'Nami/Scene/Terrain/File' = '.*terrain_nodata.asc'" "NODATA at the node \\(0.35, 0.25\\)" "accepted: a crop")
+nami_add_parallel_input_error_test(terrain_crop_outside ${configured}/terrain_crop_outside.xml
+  "'Nami/Scene/Terrain/Crop Lower' \\(0.1, 0.1\\)" "reach outside the raster '.*terrain_bed.asc'"
+  "\\(0.05, 0.05\\) - \\(0.55, 0.35\\)" "accepted: a crop inside it")
+nami_add_parallel_input_error_test(terrain_dry ${decks}/terrain_dry.xml
+  "'Nami/Scene/Terrain/Still Water Level' = 0.05" "lowest bed lies at 0.1" "accepted: a level")
+nami_add_parallel_input_error_test(terrain_profile_not_increasing ${decks}/terrain_profile_not_increasing.xml
+  "'Nami/Scene/Terrain/Profile X'" "entry 2 \\(0.4\\) does not exceed entry 1 \\(0.5\\)" "strictly increasing")
