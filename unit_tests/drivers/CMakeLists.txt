@@ -179,3 +179,10 @@ nami_add_parallel_input_error_test(terrain_dry ${decks}/terrain_dry.xml
   "'Nami/Scene/Terrain/Still Water Level' = 0.05" "lowest bed lies at 0.1" "accepted: a level")
 nami_add_parallel_input_error_test(terrain_profile_not_increasing ${decks}/terrain_profile_not_increasing.xml
   "'Nami/Scene/Terrain/Profile X'" "entry 2 \\(0.4\\) does not exceed entry 1 \\(0.5\\)" "strictly increasing")
+
+# The 2D lake at rest on the benchmark-4 beach, briefly, at 1 and 2 ranks.
+add_test(NAME driver_lake_at_rest_2d_ranks
+  COMMAND ${NAMI_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/lake_at_rest_ranks.py $<TARGET_FILE:nami>
+          ${PROJECT_SOURCE_DIR}/inputs/tsunami/lake_at_rest_2d.xml ${scratch}/lake_at_rest_2d
+          ${MPIEXEC_EXECUTABLE} ${NAMI_MPIEXEC_FLAGS})
+set_tests_properties(driver_lake_at_rest_2d_ranks PROPERTIES LABELS "driver" PROCESSORS 2 TIMEOUT 600)
