@@ -262,6 +262,22 @@ TEUCHOS_UNIT_TEST(TerrainScene, ProfileSlopeAndFace2D)
   checkTerrainScene<2>(terrainScene(2, ""), out, success);
 }
 
+TEUCHOS_UNIT_TEST(TerrainScene, RasterRowSlopeAndFace2D)
+{
+  // The raster's southern row (y = 0, no tilt) is the deck profile's bed.
+  const std::string file = writeRaster();
+  Teuchos::ParameterList scene = terrainScene(2, "");
+  auto& t = scene.sublist("Terrain");
+  t.remove("Profile X");
+  t.remove("Profile Z");
+  t.set("File", file);
+  t.set("Profile", std::string("Raster Row"));
+  t.set("Profile Position", offsetY);
+  t.set("Offset", numbers({offsetX, 0.0}));
+  checkTerrainScene<2>(scene, out, success);
+  std::remove(file.c_str());
+}
+
 TEUCHOS_UNIT_TEST(TerrainScene, RasterSlopeAndFace3D)
 {
   const std::string file = writeRaster();
