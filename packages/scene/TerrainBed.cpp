@@ -49,7 +49,8 @@ std::string text(const Point<Dim - 1>& p)
 }  // namespace
 
 template <int Dim>
-TerrainBed<Dim>::TerrainBed(const TerrainSettings<Dim>& settings) : settings_(settings)
+TerrainBed<Dim>::TerrainBed(const TerrainSettings<Dim>& settings, const std::string& fileParameter)
+    : settings_(settings), parameter_(path + fileParameter)
 {
   Horizontal lo{}, hi{};
   std::string source;
@@ -61,7 +62,7 @@ TerrainBed<Dim>::TerrainBed(const TerrainSettings<Dim>& settings) : settings_(se
     try {
       file_.emplace(settings.file, rasterFormatFor(settings.file, settings.format));
     } catch (const RasterError& e) {
-      throw InputError("parameter '" + path + "File' = '" + settings.file + "': " + e.what());
+      throw InputError("parameter '" + parameter_ + "' = '" + settings.file + "': " + e.what());
     }
     const RasterGeometry& g = file_->geometry();
     rasterExtent<Dim>(g, settings.profile, lo, hi);
@@ -111,11 +112,15 @@ void TerrainBed<Dim>::load(const Horizontal& lo, const Horizontal& hi)
     w = coveringWindow(g, l[0], h[0], settings_.profilePosition, settings_.profilePosition);
   else
     w = coveringWindow(g, settings_.profilePosition, settings_.profilePosition, l[0], h[0]);
-  window_ = file_->read(w);
+  try {
+    window_ = file_->read(w);
+  } catch (const RasterError& e) {
+    throw InputError("parameter '" + parameter_ + "' = '" + settings_.file + "': " + e.what());
+  }
   for (long long j = w.row0; j < w.row0 + w.rows; ++j)
     for (long long i = w.column0; i < w.column0 + w.columns; ++i)
       if (std::isnan(window_.at(i, j)))
-        throw InputError("parameter '" + path + "File' = '" + settings_.file + "': NODATA at the node (" +
+        throw InputError("parameter '" + parameter_ + "' = '" + settings_.file + "': NODATA at the node (" +
                          coordinateText(g.x(i)) + ", " + coordinateText(g.y(j)) +
                          ") under the footprint (raster coordinates); accepted: a crop ('Crop Lower', 'Crop Upper') "
                          "whose nodes all have data");

@@ -19,19 +19,20 @@ class TerrainBed {
  public:
   using Horizontal = Point<Dim - 1>;
 
-  /// Opens the raster (its geometry only) or takes the deck profile, and
-  /// fixes the footprint. Throws InputError naming 'Nami/Scene/Terrain/File'
-  /// for a file that cannot be read, and 'Crop Lower'/'Crop Upper' for a crop
-  /// not inside the raster or profile.
-  explicit TerrainBed(const TerrainSettings<Dim>& settings);
+  /// Opens the raster settings.file (its geometry only) or takes the deck
+  /// profile, and fixes the footprint. Throws InputError naming
+  /// 'Nami/Scene/Terrain/<fileParameter>' for a file that cannot be read, and
+  /// 'Crop Lower'/'Crop Upper' for a crop not inside the raster or profile.
+  /// The same class reads the Initial Surface File (fileParameter).
+  explicit TerrainBed(const TerrainSettings<Dim>& settings, const std::string& fileParameter = "File");
 
   /// The footprint (the crop, or the whole raster or profile), local coordinates.
   const Horizontal& lower() const { return lower_; }
   const Horizontal& upper() const { return upper_; }
 
   /// Reads the window of the raster covering the local box [lo, hi] clipped
-  /// to the footprint (nothing for a deck profile). Throws RasterError, and
-  /// InputError naming 'Nami/Scene/Terrain/File' for a NODATA node in it.
+  /// to the footprint (nothing for a deck profile). Throws InputError naming
+  /// the file's parameter for a window that cannot be read or holds NODATA.
   void load(const Horizontal& lo, const Horizontal& hi);
 
   /// z_b at h (local), h clamped to the footprint. Needs load() of a box holding h.
@@ -41,6 +42,7 @@ class TerrainBed {
   double profileElevation(double x) const;
 
   TerrainSettings<Dim> settings_;
+  std::string parameter_;  ///< "Nami/Scene/Terrain/File" or ".../Initial Surface File"
   std::optional<RasterFile> file_;
   RasterWindow window_;
   Horizontal lower_{}, upper_{};

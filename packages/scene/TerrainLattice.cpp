@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <memory>
 #include <string>
 
 #include <Teuchos_CommHelpers.hpp>
@@ -11,7 +12,6 @@
 #include "input/InputValidation.hpp"
 #include "input/ValueText.hpp"
 #include "scene/TerrainBed.hpp"
-#include "terrain/RasterError.hpp"
 
 namespace nami {
 
@@ -124,6 +124,23 @@ TerrainLattice<Dim>::TerrainLattice(const Teuchos::Comm<int>& comm, const Terrai
         if (in && c >= column0_ && c < column1_) lowestBed = std::min(lowestBed, b);
       }
     }
+    // The initial surface: the function given, or the Initial Surface File's window over this rank's columns.
+    SurfaceElevation<Dim> eta = surface;
+    std::shared_ptr<TerrainBed<Dim>> surfaceRaster;
+    if (!settings.surfaceFile.empty() && column0_ < column1_) {
+      TerrainSettings<Dim> s = settings;
+      s.file = s.surfaceFile;
+      s.verticalFactor = std::abs(settings.verticalFactor);
+      s.offset[Dim - 1] = -stillWater_;  // z = SWL + Vertical Scale value
+      surfaceRaster = std::make_shared<TerrainBed<Dim>>(s, "Initial Surface File");
+      Point<Dim - 1> lo = centre(column0_), hi = centre(column1_ - 1);
+      if (Dim == 3) {
+        lo[0] = centre(0)[0];
+        hi[0] = centre(shape_[0] - 1)[0];
+      }
+      surfaceRaster->load(lo, hi);
+      eta = [surfaceRaster](const Point<Dim - 1>& h) { return surfaceRaster->elevation(h); };
+    }
     cols_.resize(static_cast<std::size_t>(column1_ - column0_));
     std::array<long long, Dim - 1> i{};
     for (long long c = column0_; c < column1_; ++c) {
@@ -141,15 +158,13 @@ TerrainLattice<Dim>::TerrainLattice(const Teuchos::Comm<int>& comm, const Terrai
       }
       col.wallFrom = std::max(col.wallFrom, col.low);
       col.surface = col.bed;
-      if (in) col.surface = std::max(col.bed, firstLevelAbove(surface(centre(c)), stillWater_, dx));
+      if (in) col.surface = std::max(col.bed, firstLevelAbove(eta(centre(c)), stillWater_, dx));
       local_.dummy += std::max(0, std::min(col.wallFrom, col.bed) - col.low);
       local_.wall += std::max(0, col.bed - col.wallFrom);
       local_.fluid += col.surface - col.bed;
       lowLevel = std::min(lowLevel, col.low);
       topLevel = std::max(topLevel, std::max(col.surface, std::max(col.bed, col.low)));
     }
-  } catch (const RasterError& e) {
-    error = "parameter '" + path + "File' = '" + settings.file + "': " + e.what();
   } catch (const InputError& e) {
     error = e.what();
   }

@@ -15,8 +15,8 @@
 // r the horizontal offset of c' in spacings and L = Wall Layers. A solid node
 // next to a node above the bed (up, or sideways along an axis) is of kind
 // Wall, the others Dummy. Fluid fills the nodes of the footprint's columns
-// from k_b up to below the surface elevation eta(x) (the Still Water Level,
-// or any surface function).
+// from k_b up to below the surface elevation eta(x): the surface function
+// given (the Still Water Level, a wave), or the Initial Surface File.
 //
 // A ring of L columns surrounds the footprint: with Side Walls, its columns'
 // "bed" is Wall Top (a vertical wall L dx thick, by the same rule); without,

@@ -46,6 +46,10 @@ void declareTerrainParameters(Teuchos::ParameterList& scene, int dim)
                "Subtracted from raster coordinates (Dimension numbers, the last one from the scaled elevation): "
                "the raster point that becomes the scene's origin; empty = none");
   addNumber(t, "Still Water Level", 0.0, -big, big, "Elevation of the still water surface (m, local)");
+  addString(t, "Initial Surface File", "",
+            "Raster of the initial surface elevation above the Still Water Level (same Format; values times Vertical "
+            "Scale, never the sign of Depth Positive Down), on the bed's horizontal coordinates; it must cover the "
+            "footprint; empty = still water. Not with Profile = Deck");
   addEnum(t, "Profile", "Deck", {"Deck", "Raster Row", "Raster Column"},
           "2D only: the bed along Profile X / Profile Z (Deck), or along one raster row (constant y) or column "
           "(constant x) of File");
@@ -68,6 +72,7 @@ TerrainSettings<Dim> terrainFromParameters(const Teuchos::ParameterList& t)
 {
   TerrainSettings<Dim> s;
   s.file = t.get<std::string>("File");
+  s.surfaceFile = t.get<std::string>("Initial Surface File");
   s.format = t.get<std::string>("Format");
   s.verticalFactor = (t.get<bool>("Depth Positive Down") ? -1.0 : 1.0) * t.get<double>("Vertical Scale");
   const auto lo = numbersOf(t, "Crop Lower"), hi = numbersOf(t, "Crop Upper"), off = numbersOf(t, "Offset");
@@ -115,6 +120,10 @@ TerrainSettings<Dim> terrainFromParameters(const Teuchos::ParameterList& t)
     throw InputError("parameter '" + path + "File' is empty; accepted: the path of an elevation raster" +
                      std::string(Dim == 2 ? " (or Profile = Deck with Profile X and Profile Z)" : ""));
   }
+  if (deckProfile && !s.surfaceFile.empty())
+    throw InputError("parameter '" + path + "Initial Surface File' = '" + s.surfaceFile +
+                     "' with Profile = Deck; accepted: a surface raster with a raster bed (File, Profile = Raster "
+                     "Row or Raster Column in 2D), or none");
   if (s.sideWalls && !(s.wallTop > s.stillWaterLevel))
     throw InputError("parameter '" + path + "Wall Top' = " + numberText(s.wallTop) +
                      " is not above 'Still Water Level' = " + numberText(s.stillWaterLevel) +

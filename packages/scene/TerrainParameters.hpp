@@ -24,6 +24,7 @@ enum class ProfileSource { Deck, RasterRow, RasterColumn };
 template <int Dim>
 struct TerrainSettings {
   std::string file;             ///< empty for a deck profile
+  std::string surfaceFile;      ///< Initial Surface File: empty = the still water level everywhere
   std::string format;           ///< "Auto", "ESRI ASCII", "XYZ" or "GDAL"
   double verticalFactor = 1.0;  ///< s Vertical Scale
   Point<Dim> offset{};
@@ -45,8 +46,8 @@ void declareTerrainParameters(Teuchos::ParameterList& scene, int dim);
 /// The settings of a validated "Terrain" sublist; throws InputError (naming
 /// the parameter) for a missing File, Crop or Offset of the wrong length, a
 /// crop with its upper corner not above its lower one, a profile whose X do
-/// not increase or whose Z are not as many, and a Wall Top not above the
-/// Still Water Level.
+/// not increase or whose Z are not as many, a Wall Top not above the Still
+/// Water Level, and an Initial Surface File with a deck profile.
 template <int Dim>
 TerrainSettings<Dim> terrainFromParameters(const Teuchos::ParameterList& terrainList);
 

@@ -43,18 +43,26 @@ const double offsetX = 1000.0, offsetY = 2000.0;  // large raster coordinates, m
 
 // The 3D raster as an ESRI ASCII grid at 0.02 m: the kinks of bedProfile lie
 // on nodes, so bilinear interpolation of the nodes is the function itself.
-std::string writeRaster(int nodataI = -1)
+// The initial surface elevation above still water of the surface raster:
+// 0.1 (0.4 - x) up to x = 0.4 (a node), 0 beyond.
+double surfaceRise(double x)
+{
+  return x < 0.4 ? 0.1 * (0.4 - x) : 0.0;
+}
+
+std::string writeRaster(int nodataI = -1, bool surface = false)
 {
   const int columns = 41, rows = 16;
-  const std::string path =
-      "terrain_scene_" + std::to_string(Teuchos::DefaultComm<int>::getComm()->getRank()) + "_bed.asc";
+  const std::string path = "terrain_scene_" + std::to_string(Teuchos::DefaultComm<int>::getComm()->getRank()) +
+                           (surface ? "_surface.asc" : "_bed.asc");
   std::ofstream out(path);
   char text[64];
   out << "ncols " << columns << "\nnrows " << rows << "\nxllcenter " << offsetX << "\nyllcenter " << offsetY
       << "\ncellsize 0.02\nNODATA_value -9999\n";
   for (int j = rows - 1; j >= 0; --j) {
     for (int i = 0; i < columns; ++i) {
-      std::snprintf(text, sizeof text, " %.17g", i == nodataI ? -9999.0 : bedProfile(0.02 * i) + 0.1 * (0.02 * j));
+      const double value = surface ? surfaceRise(0.02 * i) : bedProfile(0.02 * i) + 0.1 * (0.02 * j);
+      std::snprintf(text, sizeof text, " %.17g", i == nodataI ? -9999.0 : value);
       out << text;
     }
     out << "\n";
@@ -92,8 +100,10 @@ constexpr int layers = 3;  // ceil(support / dx) with h = 1.5 dx, Wendland C2 (s
 template <int Dim>
 using Node = std::array<long long, Dim>;
 
+// `surface`: the elevation the fluid reaches at a position (the still water level unless given).
 template <int Dim>
-void checkTerrainScene(const Teuchos::ParameterList& given, Teuchos::FancyOStream& out, bool& success)
+void checkTerrainScene(const Teuchos::ParameterList& given, Teuchos::FancyOStream& out, bool& success,
+                       double (*surface)(const Point<Dim>&) = nullptr)
 {
   auto comm = Teuchos::DefaultComm<int>::getComm();
   const Teuchos::ParameterList scene = testing::validatedScene(given, Dim);
@@ -165,7 +175,7 @@ void checkTerrainScene(const Teuchos::ParameterList& given, Teuchos::FancyOStrea
   n = from;
   while (true) {
     if (aboveBed(n)) {
-      const bool wet = position(n)[Dim - 1] < stillWater;
+      const bool wet = position(n)[Dim - 1] < (surface ? surface(position(n)) : stillWater);
       expectedFluid += wet;
       if (wet) {
         auto it = occupied.find(n);
@@ -283,6 +293,16 @@ TEUCHOS_UNIT_TEST(TerrainScene, RasterSlopeAndFace3D)
   const std::string file = writeRaster();
   checkTerrainScene<3>(terrainScene(3, file), out, success);
   std::remove(file.c_str());
+}
+
+TEUCHOS_UNIT_TEST(TerrainScene, InitialSurfaceRaster3D)
+{
+  const std::string bed = writeRaster(), surface = writeRaster(-1, true);
+  Teuchos::ParameterList scene = terrainScene(3, bed);
+  scene.sublist("Terrain").set("Initial Surface File", surface);
+  checkTerrainScene<3>(scene, out, success, [](const Point<3>& x) { return stillWater + surfaceRise(x[0]); });
+  std::remove(bed.c_str());
+  std::remove(surface.c_str());
 }
 
 TEUCHOS_UNIT_TEST(TerrainScene, BadInputNamesTheParameter)
