@@ -49,7 +49,8 @@ void declareTerrainParameters(Teuchos::ParameterList& scene, int dim)
   addString(t, "Initial Surface File", "",
             "Raster of the initial surface elevation above the Still Water Level (same Format; values times Vertical "
             "Scale, never the sign of Depth Positive Down), on the bed's horizontal coordinates; it must cover the "
-            "footprint; empty = still water. Not with Profile = Deck");
+            "footprint; empty = still water. Not with Profile = Deck. Initial Pressure = Hydrostatic still measures "
+            "depth from the highest fluid particle");
   addEnum(t, "Profile", "Deck", {"Deck", "Raster Row", "Raster Column"},
           "2D only: the bed along Profile X / Profile Z (Deck), or along one raster row (constant y) or column "
           "(constant x) of File");
@@ -96,7 +97,7 @@ TerrainSettings<Dim> terrainFromParameters(const Teuchos::ParameterList& t)
   s.profile = profile == "Deck"         ? ProfileSource::Deck
               : profile == "Raster Row" ? ProfileSource::RasterRow
                                         : ProfileSource::RasterColumn;
-  if (Dim == 3) s.profile = ProfileSource::RasterRow;  // unused in 3D: the raster is the bed
+  if (Dim == 3) s.profile = ProfileSource::RasterRow;  // 3D: the raster itself is the bed, no profile
   s.profilePosition = t.get<double>("Profile Position");
   s.profileX = numbersOf(t, "Profile X");
   s.profileZ = numbersOf(t, "Profile Z");

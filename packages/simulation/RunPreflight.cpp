@@ -7,6 +7,7 @@
 
 #include "core/KernelParameters.hpp"
 #include "input/InputValidation.hpp"
+#include "input/ValueText.hpp"
 #include "neighbors/DomainParameters.hpp"
 #include "scene/InitialFlow.hpp"
 #include "scene/SceneParameters.hpp"
@@ -35,9 +36,9 @@ void requireTerrainInsideDomain(const TerrainLattice<Dim>& terrain, const Domain
   for (int a = 0; a < Dim; ++a)
     if (terrain.lower()[a] < s.lower[a] || terrain.upper()[a] > s.upper[a])
       throw InputError("Nami/Domain: 'Lower Corner' and 'Upper Corner' on axis " + std::to_string(a) + " (" +
-                       std::to_string(s.lower[a]) + " to " + std::to_string(s.upper[a]) +
-                       ") do not hold the terrain scene, whose particles fill " + std::to_string(terrain.lower()[a]) +
-                       " to " + std::to_string(terrain.upper()[a]) +
+                       numberText(s.lower[a]) + " to " + numberText(s.upper[a]) +
+                       ") do not hold the terrain scene, whose particles fill " + numberText(terrain.lower()[a]) +
+                       " to " + numberText(terrain.upper()[a]) +
                        " (footprint, the walls around it and the dummies under the bed); accepted: a Domain holding "
                        "it");
 }

@@ -186,3 +186,6 @@ add_test(NAME driver_lake_at_rest_2d_ranks
           ${PROJECT_SOURCE_DIR}/inputs/tsunami/lake_at_rest_2d.xml ${scratch}/lake_at_rest_2d
           ${MPIEXEC_EXECUTABLE} ${NAMI_MPIEXEC_FLAGS})
 set_tests_properties(driver_lake_at_rest_2d_ranks PROPERTIES LABELS "driver" PROCESSORS 2 TIMEOUT 600)
+nami_add_parallel_input_error_test(terrain_outside_domain ${decks}/terrain_outside_domain.xml
+  "Nami/Domain: 'Lower Corner' and 'Upper Corner' on axis 1" "do not hold the terrain scene"
+  "-0.45 to" "accepted: a Domain holding it")

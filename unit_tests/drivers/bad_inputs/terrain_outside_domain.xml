@@ -1,0 +1,15 @@
+<ParameterList name="Nami">
+  <Parameter name="Dimension" type="int" value="2"/>
+  <ParameterList name="Scene">
+    <Parameter name="Type" type="string" value="Terrain"/>
+    <Parameter name="Particle Spacing" type="double" value="0.05"/>
+    <ParameterList name="Terrain">
+      <Parameter name="Profile X" type="Array(double)" value="{0, 1}"/>
+      <Parameter name="Profile Z" type="Array(double)" value="{-0.3, -0.3}"/>
+    </ParameterList>
+  </ParameterList>
+  <ParameterList name="Domain">
+    <Parameter name="Lower Corner" type="Array(double)" value="{-0.5, -0.4}"/>
+    <Parameter name="Upper Corner" type="Array(double)" value="{1.5, 0.5}"/>
+  </ParameterList>
+</ParameterList>
