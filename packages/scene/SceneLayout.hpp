@@ -1,13 +1,17 @@
 #pragma once
 // What a validated "Scene" sublist will build, before any particle exists:
 // its lattice boxes in ID order (the lattice, then one single-cell box per
-// extra particle) and its solids. From it the driver counts particles by kind
+// extra particle) and its solids; for Type = Terrain, the terrain lattice
+// (each rank's columns, counted over all ranks) in place of the boxes of the
+// lattice. From it the driver counts particles by kind
 // (the memory estimate) and checks probes against the walls; buildScene turns
 // it into particles.
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
+#include <Teuchos_Comm.hpp>
 #include <Teuchos_ParameterList.hpp>
 
 #include "core/Kernel.hpp"
@@ -15,6 +19,7 @@
 #include "scene/ExtraParticles.hpp"
 #include "scene/LatticeBox.hpp"
 #include "scene/SolitaryWave.hpp"
+#include "scene/TerrainLattice.hpp"
 
 namespace nami {
 
@@ -46,6 +51,9 @@ struct SceneLayout {
   std::optional<AxisBox<Dim>> obstacle;
   /// Scene/Solitary Wave, its still level the water column's top (Type = Tank only).
   std::optional<SolitaryWave> solitaryWave;
+  /// Type = Terrain: the lattice on the bed (IDs [0, its total)); the boxes
+  /// then hold the extra particles only.
+  std::shared_ptr<const TerrainLattice<Dim>> terrain;
 
   ParticleCounts counts() const;
   /// The solid a point lies in by more than `margin`, as a phrase naming its
@@ -58,8 +66,10 @@ struct SceneLayout {
 /// a water column outside its tank or overlapping the obstacle, an extra
 /// particle inside a lattice particle's cell, Initial Pressure = Exact
 /// without a Drop, and a solitary wave whose Depth is not the water column's
-/// or whose crest would rise above the tank's rim.
+/// or whose crest would rise above the tank's rim. Collective (a terrain's
+/// columns are shared among the ranks); throws the same InputError on every rank.
 template <int Dim>
-SceneLayout<Dim> sceneLayout(const Teuchos::ParameterList& sceneList, const Kernel<Dim>& kernel);
+SceneLayout<Dim> sceneLayout(const Teuchos::Comm<int>& comm, const Teuchos::ParameterList& sceneList,
+                             const Kernel<Dim>& kernel);
 
 }  // namespace nami
