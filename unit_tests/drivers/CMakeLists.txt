@@ -44,7 +44,7 @@ grep -q 'Nami run summary: EISPH, ${dim}D, 2 rank' run_${dim}d.log"
 endforeach()
 
 # One bad deck per input section of the time-stepping run.
-nami_add_input_error_test(bad_scheme "Nami/Scheme/Name" "WCSPH" "EISPH" "ISPH")
+nami_add_input_error_test(bad_scheme "Nami/Scheme/Name" "SPHysics" "EISPH" "ISPH" "WCSPH")
 nami_add_input_error_test(negative_end_time "Nami/Time/End Time" "-1")
 nami_add_input_error_test(sensor_positions_length "Nami/Probes/Pressure Sensors/Positions" "3 numbers" "4")
 nami_add_input_error_test(bad_snapshot_field "Nami/Output/Snapshot Fields" "vorticity" "velocity")

@@ -1,4 +1,4 @@
 <ParameterList name="Nami">
   <Parameter name="Dimension" type="int" value="2"/>
-  <ParameterList name="Scheme"><Parameter name="Name" type="string" value="WCSPH"/></ParameterList>
+  <ParameterList name="Scheme"><Parameter name="Name" type="string" value="SPHysics"/></ParameterList>
 </ParameterList>
