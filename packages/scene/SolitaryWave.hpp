@@ -11,7 +11,7 @@
 // eta is measured from the still-water level; the Tank scene fills every
 // lattice node below (still level + eta(x)) with fluid, and the hydrostatic
 // initial pressure is taken below that raised surface. A terrain scene asks
-// for elevation(x) and velocity(x, z) the same way.
+// for elevation(x) and velocity(x, z, g) the same way.
 #include <optional>
 #include <vector>
 
