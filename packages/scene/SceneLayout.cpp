@@ -188,8 +188,12 @@ SceneLayout<Dim> sceneLayout(const Teuchos::Comm<int>& comm, const Teuchos::Para
     int layers = settings.wallLayers;
     if (layers == 0) layers = static_cast<int>(std::ceil(kernel.support() / dx - 1e-9));
     const double level = settings.stillWaterLevel;
-    layout.terrain = std::make_shared<const TerrainLattice<Dim>>(comm, settings, dx, layers,
-                                                                 [level](const Point<Dim - 1>&) { return level; });
+    SurfaceElevation<Dim> surface = [level](const Point<Dim - 1>&) { return level; };
+    if (layout.solitaryWave) {  // the fill follows the wave's raised surface (along axis 0)
+      layout.solitaryWave->stillLevel = level;
+      surface = [wave = *layout.solitaryWave](const Point<Dim - 1>& p) { return wave.surface(p[0]); };
+    }
+    layout.terrain = std::make_shared<const TerrainLattice<Dim>>(comm, settings, dx, layers, surface);
     layout.wallThickness = layers * dx;
     layout.latticeEnd = layout.terrain->counts().total();
   } else {

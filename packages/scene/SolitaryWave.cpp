@@ -80,9 +80,9 @@ std::optional<SolitaryWave> solitaryWaveFromParameters(const Teuchos::ParameterL
   const auto& list = sceneList.sublist("Solitary Wave");
   if (!list.get<bool>("Enabled")) return std::nullopt;
   const std::string type = sceneList.get<std::string>("Type");
-  if (type != "Tank")
+  if (type != "Tank" && type != "Terrain")
     throw InputError("parameter 'Nami/Scene/Solitary Wave/Enabled' = true needs a scene with still water, and Type '" +
-                     type + "' has none; accepted with Type 'Tank'");
+                     type + "' has none; accepted with Type 'Tank' or 'Terrain'");
   const int direction = list.get<int>("Direction");
   if (direction == 0)
     throw InputError("parameter 'Nami/Scene/Solitary Wave/Direction' = 0 is not accepted; accepted: 1, -1");

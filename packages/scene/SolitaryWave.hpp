@@ -8,10 +8,11 @@
 //   u(x)   = s eta(x) sqrt(g / d)   (s = +1 or -1, the Direction; uniform over the depth)
 //   c      = sqrt(g (d + H))        (its celerity)
 //
-// eta is measured from the still-water level; the Tank scene fills every
-// lattice node below (still level + eta(x)) with fluid, and the hydrostatic
-// initial pressure is taken below that raised surface. A terrain scene asks
-// for elevation(x) and velocity(x, z, g) the same way.
+// eta is measured from the still-water level; the Tank and Terrain scenes
+// fill every lattice node below (still level + eta(x)) with fluid, and the
+// hydrostatic initial pressure is taken below that raised surface. Over
+// terrain, d is the depth the wave is set up for (the NTHMP benchmarks' flat
+// offshore depth); the wave should start where the bed is flat at that depth.
 #include <optional>
 #include <vector>
 
@@ -59,7 +60,7 @@ void declareSolitaryWaveParameters(Teuchos::ParameterList& scene);
 
 /// The wave of a validated "Scene" sublist, or none when Solitary Wave is not
 /// Enabled. Throws InputError naming the parameter for a scene that cannot
-/// hold one (Type other than Tank). The still level is the caller's to set.
+/// hold one (Type other than Tank or Terrain). The still level is the caller's to set.
 std::optional<SolitaryWave> solitaryWaveFromParameters(const Teuchos::ParameterList& sceneList);
 
 }  // namespace nami
