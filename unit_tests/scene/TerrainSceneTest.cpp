@@ -130,10 +130,15 @@ void checkTerrainScene(const Teuchos::ParameterList& given, Teuchos::FancyOStrea
       if (n[a] < -layers || n[a] >= columns[a] + layers) return false;
     return true;
   };
-  // Above the bed: where fluid can be (the walls' bed is their top).
+  // Above the bed: where fluid can be. Around the footprint the bed is the
+  // side walls' top, or without them the bed at the nearest footprint point.
+  const bool sideWalls = scene.sublist("Terrain").get<bool>("Side Walls");
+  const std::array<double, 2> footprintEnd{0.8, 0.3};
   auto aboveBed = [&](const Node<Dim>& n) {
-    const Point<Dim> x = position(n);
-    return x[Dim - 1] >= (inFootprint(n) ? bedAt<Dim>(x) : wallTop);
+    Point<Dim> x = position(n);
+    if (!inFootprint(n) && sideWalls) return x[Dim - 1] >= wallTop;
+    for (int a = 0; a + 1 < Dim; ++a) x[a] = std::min(std::max(x[a], 0.0), footprintEnd[a]);
+    return position(n)[Dim - 1] >= bedAt<Dim>(x);
   };
 
   std::map<Node<Dim>, ParticleKind> occupied;
@@ -270,6 +275,19 @@ bool has(const std::string& message, const std::string& part)
 TEUCHOS_UNIT_TEST(TerrainScene, ProfileSlopeAndFace2D)
 {
   checkTerrainScene<2>(terrainScene(2, ""), out, success);
+}
+
+TEUCHOS_UNIT_TEST(TerrainScene, OpenEndsContinueTheBed)
+{
+  // Without side walls the ring continues the bed: a floor, no walls.
+  Teuchos::ParameterList scene = terrainScene(2, "");
+  scene.sublist("Terrain").set("Side Walls", false);
+  checkTerrainScene<2>(scene, out, success);
+  const std::string file = writeRaster();
+  Teuchos::ParameterList scene3 = terrainScene(3, file);
+  scene3.sublist("Terrain").set("Side Walls", false);
+  checkTerrainScene<3>(scene3, out, success);
+  std::remove(file.c_str());
 }
 
 TEUCHOS_UNIT_TEST(TerrainScene, RasterRowSlopeAndFace2D)
