@@ -63,22 +63,31 @@ std::unique_ptr<PressureProbes<Dim>> pressureProbesFromParameters(const Teuchos:
   }
 }
 
-template <int Dim>
-std::unique_ptr<WaterLevelGauges<Dim>> waterLevelGaugesFromParameters(const Teuchos::ParameterList& probesList)
+// The vertical lines of a gauge sublist (Names, Positions, Bottom, Top), as
+// both kinds of gauge take them; empty when no gauge is named.
+template <int Dim, class Gauge>
+std::vector<Gauge> gaugeLines(const Teuchos::ParameterList& g, const std::string& path)
 {
-  const auto& g = probesList.sublist("Water Level Gauges");
   const auto names = g.get<Teuchos::Array<std::string>>("Names");
-  if (names.empty()) return nullptr;
+  if (names.empty()) return {};
   const auto positions = g.get<Teuchos::Array<double>>("Positions");
-  requireLength(positions.size(), names.size() * (Dim - 1), gaugesPath + "/Positions",
+  requireLength(positions.size(), names.size() * (Dim - 1), path + "/Positions",
                 std::to_string(Dim - 1) + " per gauge name");
-  std::vector<WaterLevelGauge<Dim>> gauges(names.size());
+  std::vector<Gauge> gauges(names.size());
   for (std::size_t k = 0; k < gauges.size(); ++k) {
     gauges[k].name = names[k];
     for (int a = 0; a < Dim - 1; ++a) gauges[k].horizontal[a] = positions[k * (Dim - 1) + a];
     gauges[k].bottom = g.get<double>("Bottom");
     gauges[k].top = g.get<double>("Top");
   }
+  return gauges;
+}
+
+template <int Dim>
+std::unique_ptr<WaterLevelGauges<Dim>> waterLevelGaugesFromParameters(const Teuchos::ParameterList& probesList)
+{
+  const auto gauges = gaugeLines<Dim, WaterLevelGauge<Dim>>(probesList.sublist("Water Level Gauges"), gaugesPath);
+  if (gauges.empty()) return nullptr;
   try {
     return std::make_unique<WaterLevelGauges<Dim>>(gauges);
   } catch (const std::invalid_argument& e) {
@@ -90,18 +99,8 @@ template <int Dim>
 std::unique_ptr<TsunamiGauges<Dim>> tsunamiGaugesFromParameters(const Teuchos::ParameterList& probesList, double dx)
 {
   const auto& g = probesList.sublist("Tsunami Gauges");
-  const auto names = g.get<Teuchos::Array<std::string>>("Names");
-  if (names.empty()) return nullptr;
-  const auto positions = g.get<Teuchos::Array<double>>("Positions");
-  requireLength(positions.size(), names.size() * (Dim - 1), tsunamiPath + "/Positions",
-                std::to_string(Dim - 1) + " per gauge name");
-  std::vector<TsunamiGauge<Dim>> gauges(names.size());
-  for (std::size_t k = 0; k < gauges.size(); ++k) {
-    gauges[k].name = names[k];
-    for (int a = 0; a < Dim - 1; ++a) gauges[k].horizontal[a] = positions[k * (Dim - 1) + a];
-    gauges[k].bottom = g.get<double>("Bottom");
-    gauges[k].top = g.get<double>("Top");
-  }
+  const auto gauges = gaugeLines<Dim, TsunamiGauge<Dim>>(g, tsunamiPath);
+  if (gauges.empty()) return nullptr;
   try {
     return std::make_unique<TsunamiGauges<Dim>>(gauges, g.get<double>("Still Water Level"), dx);
   } catch (const std::invalid_argument& e) {
