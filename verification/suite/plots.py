@@ -9,13 +9,13 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
-SCHEME_STYLE = {"EISPH": ("tab:blue", "o"), "ISPH": ("tab:red", "s")}
+SCHEME_STYLE = {"EISPH": ("tab:blue", "o"), "ISPH": ("tab:red", "s"), "WCSPH": ("tab:green", "^")}
 
 
 def style(label):
     if label in SCHEME_STYLE:
         return SCHEME_STYLE[label]
-    return ("tab:green", "^")  # EISPH-k<n> and anything new
+    return ("tab:purple", "D")  # EISPH-k<n> and anything new
 
 
 def finite(v):

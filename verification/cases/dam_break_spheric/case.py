@@ -41,8 +41,9 @@ def runs():
                set={"Time/End Time": "1.0", "Output/Snapshot Interval": "0"})]
     # Both schemes at two resolutions; ISPH at 0.55/20 is the longest run of the suite (about 40 minutes
     # on 2 cores, 7.7 times the particle-steps of 0.55/12).
+    # WCSPH with the deck's settings (no SPS model in the deck): about 5.6 times EISPH's steps.
     for spacing in (0.55 / 12, 0.55 / 20):
-        for scheme in ("EISPH", "ISPH"):
+        for scheme in ("EISPH", "ISPH", "WCSPH"):
             out.append(Run(scheme=scheme, spacing=spacing, set={"Output/Snapshot Interval": "0"}))
     return out
 
@@ -100,13 +101,16 @@ PRIMARY = "pressure_rms"
 BOUNDS = {"P1_impact_error": 0.10, "gauge_rms_H2_H4": 0.06}
 
 
+COLOURS = {"EISPH": "tab:blue", "ISPH": "tab:red", "WCSPH": "tab:green"}
+
+
 def figures(rows, fig_dir):
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
     done = [r for r in rows if r["status"] == "completed" and not r.get("tag")]
     picks = []
-    for label in ("EISPH", "ISPH"):
+    for label in ("EISPH", "ISPH", "WCSPH"):
         mine = [r for r in done if r["scheme"] == label]
         if mine:
             picks.append(max(mine, key=lambda r: 1.0 / r["spacing"]))
@@ -119,7 +123,7 @@ def figures(rows, fig_dir):
         ax.plot(te, pe[:, k] if what == "p" else he[:, k], color="0.55", lw=0.6, label="experiment")
         for r in picks:
             t, p, tg, h = load(r["out_dir"])
-            color = "tab:blue" if r["scheme"] == "EISPH" else "tab:red"
+            color = COLOURS[r["scheme"]]
             ax.plot(t if what == "p" else tg, p[:, k] if what == "p" else h[:, k], lw=1.0, color=color,
                     label=f"{r['scheme']} dx {r['spacing']:.4g}")
         ax.set_title(name, fontsize=9)
@@ -131,5 +135,5 @@ def figures(rows, fig_dir):
     fig.tight_layout()
     fig.savefig(os.path.join(fig_dir, "spheric_p1_p3_gauges.png"), dpi=110)
     plt.close(fig)
-    return [("spheric_p1_p3_gauges.png", "SPHERIC test 2: P1, P3 and gauges H1-H4, EISPH and ISPH at their finest "
-             "spacing in the suite, and the experiment. `run_suite.py --build build --cases dam_break_spheric`")]
+    return [("spheric_p1_p3_gauges.png", "SPHERIC test 2: P1, P3 and gauges H1-H4, EISPH, ISPH and WCSPH at their "
+             "finest spacing in the suite, and the experiment. `run_suite.py --build build --cases dam_break_spheric`")]

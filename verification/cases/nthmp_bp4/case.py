@@ -46,8 +46,9 @@ QUICK = 0.01
 
 def runs():
     out = []
+    # ISPH at d/dx = 30 would take about 40 minutes here (292 s at 15, 8 times the particle-steps).
     for dx in (0.01, 0.005):
-        for scheme in ("EISPH", "ISPH"):
+        for scheme in ("EISPH", "ISPH") if dx == 0.01 else ("EISPH",):
             out.append(Run(scheme=scheme, spacing=dx, quick=(dx == QUICK and scheme == "EISPH")))
     out.append(Run(scheme="WCSPH", spacing=0.01))
     return out

@@ -15,7 +15,8 @@ Unstable as in verification/suite/stability.py; the kinetic-energy bound is
 the column's potential energy M g H / 2 for the dam breaks and 5 % of it for
 the perturbed tanks, whose lattice relaxes from its disorder (a still,
 unperturbed tank stays below 1e-4). The quick runs are the close-particle
-tank and the splash, both schemes.
+tank and the splash, EISPH and ISPH. WCSPH runs every scenario without the
+SPS model, which it lacks.
 """
 import os
 
@@ -44,11 +45,14 @@ def scenario(name):
 
 def runs():
     out = []
-    for s in ("EISPH", "ISPH"):
+    for s in ("EISPH", "ISPH", "WCSPH"):
         for name in SCENARIOS:
             dx, overrides = scenario(name)
             overrides = dict(overrides, **{"Output/Snapshot Interval": "0"})
-            out.append(Run(scheme=s, spacing=dx, quick=name in ("close", "splash"), tag=name, set=overrides,
+            if s == "WCSPH":  # without the SPS model, which WCSPH lacks
+                overrides["Physics/Turbulence Model"] = "None"
+            out.append(Run(scheme=s, spacing=dx, quick=name in ("close", "splash") and s != "WCSPH", tag=name,
+                           set=overrides,
                            deck=HYDROSTATIC if name in ("perturbed", "close") else ""))
     return out
 
@@ -72,7 +76,7 @@ def figures(rows, fig_dir):
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
-    fig, ax = plt.subplots(figsize=(6.5, 1.6))
+    fig, ax = plt.subplots(figsize=(6.5, 0.7 + 0.45 * max(len({r["scheme"] for r in rows}), 2)))
     labels = sorted({r["scheme"] for r in rows})
     for k, label in enumerate(labels):
         for r in rows:

@@ -5,7 +5,10 @@ dt <= 0.125 h^2 / nu), and at nu = 1 m^2/s, where that limit is the one
 that binds (below the CFL step for every number tried), with the viscous
 number from 1/16 to 1 to find where the explicit viscous step fails.
 Unstable as in verification/suite/stability.py, kinetic energy bounded by
-M g H / 2. The quick runs check water and nu = 0.1 at the default rule.
+M g H / 2. The quick runs check water and nu = 0.1 at the default rule
+(EISPH and ISPH). WCSPH's step is also bounded by its acoustic limit
+0.2 h / (c0 + |u|) (about 1.1e-4 s here), below the viscous limit for
+viscous numbers above about 0.3 at nu = 1.
 """
 from suite import Run
 from suite.plots import stability_map
@@ -22,11 +25,11 @@ BASE = {"Time/End Time": "0.6", "Output/Snapshot Interval": "0", "Physics/Turbul
 
 
 def runs():
-    out = [Run(scheme=s, spacing=0.015, quick=nu in (1e-6, 0.1), tag=f"nu{nu:g}",
-               set=dict(BASE, **{"Physics/Kinematic Viscosity": f"{nu:g}"})) for s in ("EISPH", "ISPH") for nu in NUS]
+    out = [Run(scheme=s, spacing=0.015, quick=nu in (1e-6, 0.1) and s != "WCSPH", tag=f"nu{nu:g}",
+               set=dict(BASE, **{"Physics/Kinematic Viscosity": f"{nu:g}"})) for s in ("EISPH", "ISPH", "WCSPH") for nu in NUS]
     out += [Run(scheme=s, spacing=0.015, tag=f"nu1-vn{v:g}",
                 set=dict(BASE, **{"Physics/Kinematic Viscosity": "1", "Time/Viscous Number": f"{v:g}"}))
-            for s in ("EISPH", "ISPH") for v in NUMBERS if v != 0.125]
+            for s in ("EISPH", "ISPH", "WCSPH") for v in NUMBERS if v != 0.125]
     return out
 
 
