@@ -19,13 +19,18 @@ std::string agreedError(MPI_Comm comm, const std::string& localError)
   MPI_Comm_size(comm, &size);
   const bool failed = !localError.empty();
   int mine = failed ? rank : size, first = size;
+  // Every rank starts the same non-blocking reduction (a blocking one would not match it).
   MPI_Request request;
   MPI_Iallreduce(&mine, &first, 1, MPI_INT, MPI_MIN, comm, &request);
-  const auto deadline = std::chrono::steady_clock::now() + patience;
-  int done = 0;
-  while (MPI_Test(&request, &done, MPI_STATUS_IGNORE) == MPI_SUCCESS && !done) {
-    if (failed && std::chrono::steady_clock::now() > deadline) return localError;  // the others are stuck
-    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  if (!failed) {
+    MPI_Wait(&request, MPI_STATUS_IGNORE);  // the common case, at every probe sample: no polling delay
+  } else {
+    const auto deadline = std::chrono::steady_clock::now() + patience;
+    int done = 0;
+    while (MPI_Test(&request, &done, MPI_STATUS_IGNORE) == MPI_SUCCESS && !done) {
+      if (std::chrono::steady_clock::now() > deadline) return localError;  // the others are stuck
+      std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    }
   }
   if (first == size) return "";
   int length = static_cast<int>(localError.size());

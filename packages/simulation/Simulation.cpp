@@ -315,10 +315,14 @@ void Simulation<Dim>::timeLoop(std::ostream& log)
     log << "set-up: " << deletedSoFar
         << " fluid particle(s) of the scene lay beyond the outflow plane and were deleted\n";
   while (time_ < endTime * (1.0 - 1e-12) && (maxSteps == 0 || step_ - firstStep < maxSteps)) {
-    double eddy = 0.0;  // the last step's largest eddy viscosity bounds this step's viscous limit
-    Teuchos::reduceAll(comm, Teuchos::REDUCE_MAX, scheme_->largestEddyViscosity(), Teuchos::outArg(eddy));
-    double dt =
-        std::min(control.timeStep(kernel_.smoothingLength(), maxFluidSpeed(), nu + eddy, g), scheme_->timeStepLimit());
+    double dt = 0.0;
+    {
+      Teuchos::TimeMonitor tm(*Teuchos::TimeMonitor::getNewTimer("Nami: time step"));
+      double eddy = 0.0;  // the last step's largest eddy viscosity bounds this step's viscous limit
+      Teuchos::reduceAll(comm, Teuchos::REDUCE_MAX, scheme_->largestEddyViscosity(), Teuchos::outArg(eddy));
+      dt = std::min(control.timeStep(kernel_.smoothingLength(), maxFluidSpeed(), nu + eddy, g),
+                    scheme_->timeStepLimit());
+    }
     // Spread the remainder over whole steps instead of ending on a sliver.
     const double remaining = endTime - time_;
     if (dt >= remaining)
@@ -335,7 +339,10 @@ void Simulation<Dim>::timeLoop(std::ostream& log)
     totals_.maxSolverIterations = std::max(totals_.maxSolverIterations, report.iterations);
     if (report.residual > 0.0) totals_.iterativeSolver = true;
 
+    Teuchos::RCP<Teuchos::TimeMonitor> checks =
+        Teuchos::rcp(new Teuchos::TimeMonitor(*Teuchos::TimeMonitor::getNewTimer("Nami: blow-up check")));
     const BlowUp blowUp = checkForBlowUp(*particles_, bounds);
+    checks = Teuchos::null;
     if (blowUp.found) {
       if (snapshots_) snapshots_->write(*particles_, time_, step_);
       std::ostringstream os;
@@ -356,8 +363,14 @@ void Simulation<Dim>::timeLoop(std::ostream& log)
     }
     deletedInLastStep_ = domain_->counters().deleted - deletedSoFar;
     deletedSoFar = domain_->counters().deleted;
-    probes_->sample(*particles_, *domain_, kernel_, time_);
-    diagnostics_->sample(*particles_, time_);
+    {
+      Teuchos::TimeMonitor tm(*Teuchos::TimeMonitor::getNewTimer("Nami: probes"));
+      probes_->sample(*particles_, *domain_, kernel_, time_);
+    }
+    {
+      Teuchos::TimeMonitor tm(*Teuchos::TimeMonitor::getNewTimer("Nami: diagnostics"));
+      diagnostics_->sample(*particles_, time_);
+    }
     if (snapshots_ && time_ >= nextSnapshot_ * (1.0 - 1e-12)) {
       snapshots_->write(*particles_, time_, step_);
       while (nextSnapshot_ <= time_ * (1.0 + 1e-12)) nextSnapshot_ += snapshotInterval;
