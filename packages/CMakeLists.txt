@@ -1,7 +1,8 @@
 # Dependency order: input <- core <- partition <- neighbors <- scene (<- terrain), operators <- schemes <- wcsph
-# <- simulation.
+# <- simulation; boundaries (core) <- simulation.
 add_subdirectory(input)
 add_subdirectory(core)
+add_subdirectory(boundaries)
 add_subdirectory(partition)
 add_subdirectory(neighbors)
 add_subdirectory(terrain)

@@ -1,4 +1,5 @@
 add_subdirectory(core)
+add_subdirectory(boundaries)
 add_subdirectory(input)
 add_subdirectory(partition)
 add_subdirectory(neighbors)

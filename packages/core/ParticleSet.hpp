@@ -35,6 +35,9 @@ inline const std::string density = "density";
 inline const std::string pressure = "pressure";
 inline const std::string mass = "mass";
 inline const std::string kind = "kind";  // a ParticleKind, stored as a number
+/// Dim components, on runs with moving walls only: the wall's acceleration at
+/// wall and dummy particles (0 on fixed ones), for the Adami wall pressure.
+inline const std::string wallAcceleration = "wall acceleration";
 }  // namespace fields
 
 enum class ParticleKind { Fluid = 0, Wall = 1, Dummy = 2 };

@@ -32,6 +32,9 @@ void PressurePoisson<Dim>::prepare(ParticleSet<Dim>& particles, const NeighborLi
   const std::vector<double> volume = particleVolumes(p);
   const double* V = volume.data();
   loop_ = std::make_unique<NeighborLoop<Dim>>(list, x, kernel_);
+  // A moving wall's particles carry its acceleration a_b: (g - a_b) in the wall rows.
+  const bool movingWalls = p.hasField(fields::wallAcceleration);
+  const ConstFieldView wallAcceleration = movingWalls ? p.field(fields::wallAcceleration) : ConstFieldView{};
 
   const int n = particles.numOwned();
   rows_.assign(n, PressureRow::Surface);
@@ -45,7 +48,7 @@ void PressurePoisson<Dim>::prepare(ParticleSet<Dim>& particles, const NeighborLi
   for (int i = 0; i < n; ++i) {
     if (kind_(i) == fluidKind) {
       if (rho(i) < surfaceDensity_) continue;  // free surface: P = 0
-      // div u*_i = sum_j V_j (u*_j - u*_i) . grad_i W_ij; boundary velocity is 0.
+      // div u*_i = sum_j V_j (u*_j - u*_i) . grad_i W_ij; wall and dummy particles hold the wall's velocity.
       double divergence = 0.0, sumA = 0.0, sumAP = 0.0;
       loop_->forEachPair(i, [&](int j, const double* rij, double r, double F) {
         double dot = 0.0;
@@ -65,10 +68,13 @@ void PressurePoisson<Dim>::prepare(ParticleSet<Dim>& particles, const NeighborLi
       source_[i] = rho0 / dt * divergence + relaxation * (rho0 - rho(i));  // seed eq. (13)
     } else {
       double norm = 0.0, hydrostatic = 0.0;
+      Point<Dim> g = settings_.gravity;
+      if (movingWalls)
+        for (int a = 0; a < Dim; ++a) g[a] -= wallAcceleration(i, a);
       loop_->forEachValueAmong(i, IsFluid{kind_}, [&](int j, const double* rij, double, double W) {
         norm += W;
         double gr = 0.0;
-        for (int a = 0; a < Dim; ++a) gr += settings_.gravity[a] * rij[a];
+        for (int a = 0; a < Dim; ++a) gr += g[a] * rij[a];
         hydrostatic += rho(j) * gr * W;
       });
       rows_[i] = PressureRow::Boundary;

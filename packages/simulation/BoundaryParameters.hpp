@@ -1,11 +1,13 @@
 #pragma once
-// The "Boundaries" input sublist: the open-boundary operators a scene
-// switches on, the sponge zone (operators/SpongeLayer.hpp) and the outflow
-// plane (neighbors/OutflowPlane.hpp). Absent from a run that does not enable them.
+// The "Boundaries" input sublist: the boundary operators a scene switches
+// on, the sponge zone (operators/SpongeLayer.hpp), the outflow plane
+// (neighbors/OutflowPlane.hpp) and a moving wall (boundaries/MovingWall.hpp).
+// Absent from a run that does not enable them.
 #include <optional>
 
 #include <Teuchos_ParameterList.hpp>
 
+#include "boundaries/MovingWall.hpp"
 #include "neighbors/OutflowPlane.hpp"
 #include "neighbors/ParticleDomain.hpp"
 #include "operators/SpongeLayer.hpp"
@@ -23,5 +25,11 @@ std::optional<SpongeZone> spongeFromParameters(const Teuchos::ParameterList& inp
 template <int Dim>
 std::optional<OutflowPlane> outflowFromParameters(const Teuchos::ParameterList& input,
                                                   const DomainSettings<Dim>& domain);
+
+/// The moving wall of a validated input, or none; reads its table file.
+/// Throws InputError naming the parameter for an empty box, a zero
+/// direction, or a missing or malformed table file.
+template <int Dim>
+std::optional<MovingWallSettings<Dim>> movingWallFromParameters(const Teuchos::ParameterList& input);
 
 }  // namespace nami

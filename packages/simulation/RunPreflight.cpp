@@ -53,6 +53,7 @@ Preflight<Dim> preflight(const Teuchos::Comm<int>& comm, const Teuchos::Paramete
   requireOrderedCorners(p.domain);
   p.domain.outflow = outflowFromParameters<Dim>(input, p.domain);
   p.sponge = spongeFromParameters(input);
+  p.movingWall = movingWallFromParameters<Dim>(input);
   const auto& sceneList = input.sublist("Scene");
   const auto periodicAxes = input.sublist("Domain").get<std::string>("Periodic Axes");
   requirePeriodicAxesFit(p.domain, periodicAxes);

@@ -8,6 +8,7 @@
 
 #include <Teuchos_ParameterList.hpp>
 
+#include "boundaries/MovingWall.hpp"
 #include "core/Kernel.hpp"
 #include "neighbors/ParticleDomain.hpp"
 #include "operators/SpongeLayer.hpp"
@@ -20,6 +21,7 @@ template <int Dim>
 struct Preflight {
   DomainSettings<Dim> domain;  ///< with the outflow plane of Boundaries/Outflow
   std::optional<SpongeZone> sponge;
+  std::optional<MovingWallSettings<Dim>> movingWall;  ///< Boundaries/Moving Wall, its table read
   SceneLayout<Dim> scene;
   /// A Block filling a box periodic on every axis: no free surface, no wall.
   bool closedBox = false;

@@ -18,6 +18,7 @@
 #include "core/KernelParameters.hpp"
 #include "core/PeakMemory.hpp"
 #include "input/InputValidation.hpp"
+#include "input/ValueText.hpp"
 #include "io/Checkpoint.hpp"
 #include "io/SnapshotWriter.hpp"
 #include "operators/SpongeLayer.hpp"
@@ -106,6 +107,7 @@ Simulation<Dim>::Simulation(const Teuchos::RCP<const Teuchos::Comm<int>>& comm, 
     time_ = state.time;
     step_ = state.step;
   }
+  if (checked.movingWall) setUpMovingWall(*checked.movingWall, settings);
   domain_ = std::make_unique<ParticleDomain<Dim>>(*particles_, settings);
   domain_->rebuild();
 
@@ -143,6 +145,7 @@ Simulation<Dim>::Simulation(const Teuchos::RCP<const Teuchos::Comm<int>>& comm, 
       if (sceneList.get<std::string>("Initial Pressure") == "Hydrostatic") setHydrostaticPressure(g);
       setInitialFlow(*particles_, sceneList);
       if (solitaryWave_) setSolitaryWaveVelocity<Dim>(*particles_, *solitaryWave_, g, latticeEnd_);
+      if (movingWall_) movingWall_->setKinematics(*particles_, time_);
       domain_->updateGhosts({fields::velocity, fields::pressure});
       // Without gravity the flow's own initial speed is the reference (e.g. Taylor-Green's U).
       if (referenceVelocity_ == 0.0) referenceVelocity_ = maxFluidSpeed();
@@ -329,7 +332,11 @@ void Simulation<Dim>::timeLoop(std::ostream& log)
       dt = remaining;
     else if (dt > 0.5 * remaining)
       dt = 0.5 * remaining;
+    // A moving wall has the step's end-time velocity and acceleration during
+    // the step and is moved to its end-time position after it (doc/theory.md).
+    if (movingWall_) movingWall_->setKinematics(*particles_, time_ + dt);
     const StepReport report = scheme_->advance(dt);
+    if (movingWall_) movingWall_->moveTo(*particles_, time_ + dt);
     if (sponge_) applySponge(*particles_, *sponge_, dt);
     time_ += dt;
     ++step_;
@@ -358,7 +365,8 @@ void Simulation<Dim>::timeLoop(std::ostream& log)
     if (domain_->counters().removed != removedSoFar) {
       if (root)
         log << "step " << step_ << ": " << domain_->counters().removed - removedSoFar
-            << " particle(s) left the domain and were removed (" << domain_->counters().removed << " in all)\n";
+            << " particle(s) left the domain (or were excluded by the scheme) and were removed ("
+            << domain_->counters().removed << " in all)\n";
       removedSoFar = domain_->counters().removed;
     }
     deletedInLastStep_ = domain_->counters().deleted - deletedSoFar;
@@ -391,6 +399,39 @@ void Simulation<Dim>::timeLoop(std::ostream& log)
   totals_.wallSeconds = secondsSince(t0);
   totals_.simulatedTime = time_ - startTime;
   reportSummary(summarize("completed", ""), &log);
+}
+
+template <int Dim>
+void Simulation<Dim>::setUpMovingWall(const MovingWallSettings<Dim>& wall, const DomainSettings<Dim>& domain)
+{
+  const std::string path = "Nami/Boundaries/Moving Wall";
+  movingWall_ = std::make_unique<MovingWall<Dim>>(wall);
+  if (restarted_) {
+    if (!particles_->hasField(fields::movingWall) || !particles_->hasField(fields::restPosition) ||
+        !particles_->hasField(fields::wallAcceleration))
+      throw InputError("parameter '" + path +
+                       "/Enabled' = true, but the checkpoint was written by a run without "
+                       "the moving wall; accepted: the deck of the run that wrote it");
+    GlobalId mine = 0;
+    const ConstFieldView moving = std::as_const(*particles_).field(fields::movingWall);
+    for (int i = 0; i < particles_->numOwned(); ++i) mine += moving(i) != 0.0;
+    Teuchos::reduceAll(*particles_->comm(), Teuchos::REDUCE_SUM, mine, Teuchos::outArg(movingWallParticles_));
+  } else {
+    movingWallParticles_ = movingWall_->mark(*particles_);
+  }
+  if (movingWallParticles_ == 0)
+    throw InputError("parameters '" + path +
+                     "/Region Lower Corner' and 'Region Upper Corner' hold no wall or dummy "
+                     "particle of the scene; accepted: a box around the wall that moves");
+  const auto [lower, upper] = movingWall_->sweptBox(*particles_);
+  for (int a = 0; a < Dim; ++a)
+    if (lower[a] < domain.lower[a] || upper[a] > domain.upper[a])
+      throw InputError("parameter '" + path + "/Motion': the moving wall's particles sweep " + numberText(lower[a]) +
+                       " to " + numberText(upper[a]) + " on axis " + std::to_string(a) +
+                       ", beyond the Domain ('Nami/Domain': " + numberText(domain.lower[a]) + " to " +
+                       numberText(domain.upper[a]) +
+                       "), where they would be removed; accepted: a Domain holding "
+                       "the wall over its whole motion");
 }
 
 template <int Dim>
@@ -479,6 +520,10 @@ RunSummary Simulation<Dim>::summarize(const std::string& status, const std::stri
   s.set("neighbour-list rebuilds", static_cast<long>(domain_->counters().rebuilds));
   s.set("particles removed", static_cast<long>(domain_->counters().removed));
   s.set("particles deleted at the outflow plane", static_cast<long>(domain_->counters().deleted));
+  if (movingWall_) {
+    s.set("moving wall particles", static_cast<long>(movingWallParticles_));
+    s.set("moving wall displacement", movingWall_->settings().motion->displacement(time_));
+  }
   for (const auto& [key, value] : probes_->runUpMaxima()) s.set(key, value);
   s.set("mean solver iterations", static_cast<double>(totals_.solverIterations) / static_cast<double>(steps));
   s.set("max solver iterations", static_cast<long>(totals_.maxSolverIterations));

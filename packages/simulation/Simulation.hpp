@@ -15,6 +15,7 @@
 #include <Teuchos_ParameterList.hpp>
 #include <Teuchos_RCP.hpp>
 
+#include "boundaries/MovingWall.hpp"
 #include "core/Kernel.hpp"
 #include "core/ParticleSet.hpp"
 #include "neighbors/ParticleDomain.hpp"
@@ -72,6 +73,9 @@ class Simulation {
   GlobalId deletedInLastStep() const { return deletedInLastStep_; }
 
  private:
+  /// Marks the moving wall's particles (or finds them in the checkpoint) and
+  /// checks that they stay inside the domain; throws InputError otherwise.
+  void setUpMovingWall(const MovingWallSettings<Dim>& wall, const DomainSettings<Dim>& domain);
   void reportParticleBlock(std::ostream& log);
   void timeLoop(std::ostream& log);
   void writeCheckpoint();
@@ -105,8 +109,10 @@ class Simulation {
   /// This rank's peak RSS when the constructor began: libraries, MPI, the input.
   double startupPeakBytes_ = 0.0;
   RunTotals totals_;
-  std::optional<SolitaryWave> solitaryWave_;  ///< Scene/Solitary Wave: initial surface and velocity
-  std::optional<SpongeZone> sponge_;          ///< Boundaries/Sponge, applied after each step
+  std::optional<SolitaryWave> solitaryWave_;     ///< Scene/Solitary Wave: initial surface and velocity
+  std::optional<SpongeZone> sponge_;             ///< Boundaries/Sponge, applied after each step
+  std::unique_ptr<MovingWall<Dim>> movingWall_;  ///< Boundaries/Moving Wall, moved around each step
+  GlobalId movingWallParticles_ = 0;
   GlobalId deletedInLastStep_ = 0;
   std::vector<std::string> guardNotes_;  ///< the guard's changes and warnings, logged at the start
 };

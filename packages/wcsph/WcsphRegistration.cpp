@@ -3,13 +3,14 @@
 // of the DualSPHysics dam break Nami is compared with
 // (verification/cases/dam_break_lobovsky): c0 = 20 sqrt(g H), CFL 0.2,
 // Fourtakas delta = 0.1, artificial viscosity alpha = 0.01, Verlet with an
-// Euler step every 40.
+// Euler step every 40, particles excluded outside 700-1300 kg/m^3 (RhopOut).
 #include <cmath>
 
 #include <Teuchos_ParameterList.hpp>
 
 #include "input/InputValidation.hpp"
 #include "input/ParameterSpec.hpp"
+#include "input/ValueText.hpp"
 #include "schemes/SchemeRegistry.hpp"
 #include "wcsph/WcsphScheme.hpp"
 
@@ -27,6 +28,13 @@ void declareWcsphParameters(Teuchos::ParameterList& scheme)
             "WCSPH: delta of the delta-SPH density diffusion with Fourtakas et al.'s (2019) hydrostatic correction");
   addNumber(scheme, "Artificial Viscosity", 0.01, 0.0, 1.0,
             "WCSPH: alpha of Monaghan's (1992) artificial viscosity, beside Physics/Kinematic Viscosity");
+  Teuchos::Array<double> limits(2);
+  limits[0] = 0.7;
+  limits[1] = 1.3;
+  addPoint(scheme, "Density Limits", limits, 2,
+           "WCSPH: a fluid particle whose density leaves [lower, upper] rho0 is excluded from the run and counted "
+           "('particles excluded by density' in the summary), as DualSPHysics' RhopOut (700-1300 kg/m^3 for water); "
+           "{0, 0} keeps every particle");
   addInteger(scheme, "Verlet Euler Interval", 40, 1, 100000,
              "WCSPH: every this many Verlet steps an Euler step (and the first step), as DualSPHysics' VerletSteps");
 }
@@ -51,6 +59,10 @@ std::unique_ptr<Scheme<Dim>> makeWcsph(const SchemeSetup<Dim>& setup)
     problems.push_back("Scheme/Name = WCSPH sets c0 from sqrt(|g| H), which is 0 here (Physics/Gravity " +
                        std::to_string(g) + " m/s^2, reference height " + std::to_string(setup.referenceHeight) +
                        " m); accepted: a run with gravity and a fluid height");
+  const auto limits = scheme.get<Teuchos::Array<double>>("Density Limits");
+  if (!(limits[0] == 0.0 && limits[1] == 0.0) && !(limits[0] >= 0.0 && limits[0] < 1.0 && limits[1] > 1.0))
+    problems.push_back("parameter 'Nami/Scheme/Density Limits' = {" + numberText(limits[0]) + ", " +
+                       numberText(limits[1]) + "}; accepted: {lower, upper} with 0 <= lower < 1 < upper, or {0, 0}");
   if (!problems.empty()) throw InputError(problems);
   WcsphSettings settings;
   settings.state.referenceDensity = setup.referenceDensity;
@@ -59,6 +71,8 @@ std::unique_ptr<Scheme<Dim>> makeWcsph(const SchemeSetup<Dim>& setup)
   settings.densityDiffusion = scheme.get<double>("Density Diffusion");
   settings.artificialViscosity = scheme.get<double>("Artificial Viscosity");
   settings.eulerInterval = scheme.get<int>("Verlet Euler Interval");
+  settings.densityLower = limits[0];
+  settings.densityUpper = limits[1];
   settings.kinematicViscosity = physics.get<double>("Kinematic Viscosity");
   return std::make_unique<WcsphScheme<Dim>>(setup, settings);
 }

@@ -75,7 +75,12 @@ SchemeScalars WcsphScheme<Dim>::checkpointScalars() const
   double all[2] = {0.0, 0.0};
   const double mine[2] = {largestAcceleration_, largestSpeed_};
   Teuchos::reduceAll(*particles_.comm(), Teuchos::REDUCE_MAX, 2, mine, all);
-  return {{"steps", static_cast<double>(steps_)}, {"largest acceleration", all[0]}, {"largest speed", all[1]}};
+  GlobalId excluded = 0;
+  Teuchos::reduceAll(*particles_.comm(), Teuchos::REDUCE_SUM, excluded_, Teuchos::outArg(excluded));
+  return {{"steps", static_cast<double>(steps_)},
+          {"largest acceleration", all[0]},
+          {"largest speed", all[1]},
+          {"particles excluded by density", static_cast<double>(excluded)}};
 }
 
 template <int Dim>
@@ -85,6 +90,10 @@ void WcsphScheme<Dim>::resume(const SchemeScalars& scalars)
   steps_ = static_cast<long>(scalars.at("steps"));
   largestAcceleration_ = scalars.at("largest acceleration");
   largestSpeed_ = scalars.at("largest speed");
+  // The total so far, held by rank 0 so that the next sum counts it once.
+  const auto excluded = scalars.find("particles excluded by density");
+  excluded_ =
+      excluded != scalars.end() && particles_.comm()->getRank() == 0 ? static_cast<GlobalId>(excluded->second) : 0;
   // The checkpoint holds both sequences; the pressure of the walls follows.
   domain_.updateGhosts({fields::position, fields::velocity, fields::density});
   applyEquationOfState();
@@ -110,12 +119,19 @@ void WcsphScheme<Dim>::extrapolateWallPressure()
   const FieldView p = particles_.field(fields::pressure);
   const NeighborLoop<Dim> loop(domain_.neighbors(), particles_.field(fields::position), kernel_);
   const auto isFluid = [&](int j) { return kind(j) == fluidKind; };
+  // A moving wall's particles carry its acceleration a_w: (g - a_w) as in Adami et al. (2012), eq. 27.
+  const bool movingWalls = particles_.hasField(fields::wallAcceleration);
+  const ConstFieldView wallAcceleration =
+      movingWalls ? std::as_const(particles_).field(fields::wallAcceleration) : ConstFieldView{};
   for (int i = 0; i < particles_.numOwned(); ++i) {
     if (kind(i) == fluidKind) continue;
     double sumW = 0.0, sumPW = 0.0, sumRhoRW = 0.0;
+    Point<Dim> g = gravity_;
+    if (movingWalls)
+      for (int a = 0; a < Dim; ++a) g[a] -= wallAcceleration(i, a);
     loop.forEachValueAmong(i, isFluid, [&](int j, const double* rij, double, double w) {
       double gr = 0.0;
-      for (int a = 0; a < Dim; ++a) gr += gravity_[a] * rij[a];  // g . (x_w - x_f)
+      for (int a = 0; a < Dim; ++a) gr += g[a] * rij[a];  // (g - a_w) . (x_w - x_f)
       sumW += w;
       sumPW += p(j) * w;
       sumRhoRW += rho(j) * gr * w;
@@ -219,9 +235,36 @@ StepReport WcsphScheme<Dim>::advance(double dt)
     largestAcceleration_ = std::max(largestAcceleration_, std::sqrt(a2));
     largestSpeed_ = std::max(largestSpeed_, std::sqrt(u2));
   }
+  excludeOutOfRange();
   applyEquationOfState();  // the new density's pressure, for the probes and the output
   ++steps_;
   return report;
+}
+
+template <int Dim>
+void WcsphScheme<Dim>::excludeOutOfRange()
+{
+  if (settings_.densityLower == 0.0 && settings_.densityUpper == 0.0) return;
+  const DomainSettings<Dim>& box = domain_.settings();
+  int axis = -1;  // beyond the box on an axis that does not wrap around
+  for (int a = Dim - 1; a >= 0 && axis < 0; --a)
+    if (!box.periodic[a]) axis = a;
+  if (axis < 0) return;  // a box periodic on every axis has nowhere to put them
+  const double rho0 = settings_.state.referenceDensity;
+  const double lower = settings_.densityLower * rho0, upper = settings_.densityUpper * rho0;
+  const ConstFieldView kind = std::as_const(particles_).field(fields::kind);
+  const FieldView x = particles_.field(fields::position);
+  const FieldView u = particles_.field(fields::velocity);
+  const FieldView rho = particles_.field(fields::density);
+  const FieldView uPrev = particles_.field(previousVelocity);
+  const FieldView rhoPrev = particles_.field(previousDensity);
+  for (int i = 0; i < particles_.numOwned(); ++i) {
+    if (kind(i) != fluidKind || (rho(i) >= lower && rho(i) <= upper)) continue;
+    x(i, axis) = box.upper[axis] + 2.0 * (box.support + box.skin);
+    for (int a = 0; a < Dim; ++a) u(i, a) = uPrev(i, a) = 0.0;
+    rho(i) = rhoPrev(i) = rho0;
+    ++excluded_;
+  }
 }
 
 template <int Dim>
@@ -238,7 +281,10 @@ double WcsphScheme<Dim>::timeStepLimit() const
 template <int Dim>
 SummaryEntries WcsphScheme<Dim>::summary() const
 {
-  return {{"sound speed", settings_.state.soundSpeed},
+  GlobalId excluded = 0;
+  Teuchos::reduceAll(*particles_.comm(), Teuchos::REDUCE_SUM, excluded_, Teuchos::outArg(excluded));
+  return {{"particles excluded by density", static_cast<long>(excluded)},
+          {"sound speed", settings_.state.soundSpeed},
           {"density diffusion", settings_.densityDiffusion},
           {"artificial viscosity", settings_.artificialViscosity},
           {"acoustic cfl number", settings_.cflNumber}};

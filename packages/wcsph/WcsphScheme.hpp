@@ -41,6 +41,10 @@ struct WcsphSettings {
   double etaSquaredFactor = 0.01;    ///< eta^2 = factor h^2
   double cflNumber = 0.2;            ///< of the acoustic and force limits
   int eulerInterval = 40;            ///< every this many steps an Euler step
+  /// A fluid particle whose density leaves [lower, upper] rho0 is excluded
+  /// from the run (DualSPHysics' RhopOut); lower = upper = 0 keeps every one.
+  double densityLower = 0.7;
+  double densityUpper = 1.3;
 };
 
 template <int Dim>
@@ -64,6 +68,10 @@ class WcsphScheme : public Scheme<Dim> {
   void applyEquationOfState();
   void extrapolateWallPressure();
   void computeRates();
+  /// Moves the owned fluid particles whose density left the limits beyond the
+  /// domain box on a non-periodic axis, at rest at rho0, so that the next
+  /// rebuild removes them (as a particle leaving the domain); counts them.
+  void excludeOutOfRange();
 
   ParticleSet<Dim>& particles_;
   ParticleDomain<Dim>& domain_;
@@ -73,6 +81,7 @@ class WcsphScheme : public Scheme<Dim> {
   long steps_ = 0;
   double largestAcceleration_ = 0.0;  ///< |a|_max on this rank, last step
   double largestSpeed_ = 0.0;         ///< |u|_max on this rank, last step
+  GlobalId excluded_ = 0;             ///< fluid particles excluded by their density on this rank
   /// a_i (Dim per row) and D_i of the owned rows.
   std::vector<double> acceleration_;
   std::vector<double> densityRate_;

@@ -189,6 +189,18 @@ nami_add_parallel_input_error_test(terrain_dry ${decks}/terrain_dry.xml
 nami_add_parallel_input_error_test(terrain_profile_not_increasing ${decks}/terrain_profile_not_increasing.xml
   "'Nami/Scene/Terrain/Profile X'" "entry 2 \\(0.4\\) does not exceed entry 1 \\(0.5\\)" "strictly increasing")
 
+# A moving wall that cannot move: its table missing or malformed, a box that
+# holds no wall particle, a motion that would carry it out of the domain.
+configure_file(${decks}/moving_wall_table_malformed.xml.in ${configured}/moving_wall_table_malformed.xml @ONLY)
+nami_add_parallel_input_error_test(moving_wall_missing_table ${decks}/moving_wall_missing_table.xml
+  "'Nami/Boundaries/Moving Wall/Table File'" "cannot open 'no_such_motion.txt'" "accepted: rows 't X'")
+nami_add_parallel_input_error_test(moving_wall_table_malformed ${configured}/moving_wall_table_malformed.xml
+  "'Nami/Boundaries/Moving Wall/Table File'" "moving_wall_table_malformed.txt'" "times must increase strictly \\(sample 3\\)")
+nami_add_parallel_input_error_test(moving_wall_empty_region ${decks}/moving_wall_empty_region.xml
+  "'Nami/Boundaries/Moving Wall/Region Lower Corner' and 'Region Upper Corner' hold no wall or dummy particle")
+nami_add_parallel_input_error_test(moving_wall_leaves_domain ${decks}/moving_wall_leaves_domain.xml
+  "'Nami/Boundaries/Moving Wall/Motion'" "on axis 0, beyond the Domain" "accepted: a Domain holding the wall")
+
 # The 2D lake at rest on the benchmark-4 beach, briefly, at 1 and 2 ranks.
 add_test(NAME driver_lake_at_rest_2d_ranks
   COMMAND ${NAMI_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/lake_at_rest_ranks.py $<TARGET_FILE:nami>

@@ -14,7 +14,9 @@
 //    its mass-weighted mean;
 //  - the boundary rows (Adami et al. 2012) give each wall and dummy particle
 //    of a tank the hydrostatic pressure at its own height, exactly, from a
-//    hydrostatic fluid.
+//    hydrostatic fluid; and, with the walls accelerating at a (a moving wall's
+//    fields::wallAcceleration), the pressure of the accelerating frame,
+//    grad P = rho0 (g - a), exactly.
 #include <cmath>
 #include <limits>
 #include <vector>
@@ -285,8 +287,13 @@ TEUCHOS_UNIT_TEST(PressurePoisson, ClosedBoxLosesTheMeanOfItsSource)
 // P_b = sum_f w_bf P_f + g.sum_f rho_f (x_b - x_f) W_bf / sum_f W_bf is then
 // rho0 |g| (H - y_b) exactly, the hydrostatic pressure at the wall particle's
 // own height, for every wall and dummy particle with fluid in its support.
+// With every wall and dummy particle accelerating at a (the frame of a tank
+// that moves so), the fluid's pressure P_f = rho0 (g - a).(x_f - x_s) and
+// P_b from (g - a) in place of g is rho0 (g - a).(x_b - x_s) exactly; g alone
+// would miss it by rho0 a.(x_b - x_f) averaged, about rho0 |a| h.
 template <int Dim>
-void checkBoundaryRowsExtrapolateHydrostatics(Teuchos::FancyOStream& out, bool& success)
+void checkBoundaryRowsExtrapolateHydrostatics(Teuchos::FancyOStream& out, bool& success,
+                                              const Point<Dim>& acceleration = {})
 {
   auto comm = Teuchos::DefaultComm<int>::getComm();
   Teuchos::ParameterList input("Nami");
@@ -300,6 +307,25 @@ void checkBoundaryRowsExtrapolateHydrostatics(Teuchos::FancyOStream& out, bool& 
   particles.addField(fields::pressure);
   particles.addField(fields::density);
   const double gravity = 9.81, height = 0.5;
+  Point<Dim> effective{};  // g - a
+  for (int a = 0; a < Dim; ++a) effective[a] = (a == Dim - 1 ? -gravity : 0.0) - acceleration[a];
+  Point<Dim> surface{};  // x_s: a point where P = 0
+  surface[Dim - 1] = height;
+  auto exact = [&](const ConstFieldView& x, int i) {
+    double v = 0.0;
+    for (int a = 0; a < Dim; ++a) v += rho0 * effective[a] * (x(i, a) - surface[a]);
+    return v;
+  };
+  bool moving = false;
+  for (double a : acceleration) moving |= a != 0.0;
+  if (moving) {
+    particles.addField(fields::wallAcceleration, Dim);
+    const FieldView wallAcceleration = particles.field(fields::wallAcceleration);
+    const ConstFieldView kind = std::as_const(particles).field(fields::kind);
+    for (int i = 0; i < particles.numLocal(); ++i)
+      for (int a = 0; a < Dim; ++a)
+        wallAcceleration(i, a) = kind(i) != static_cast<double>(ParticleKind::Fluid) ? acceleration[a] : 0.0;
+  }
   {
     const ConstFieldView x = std::as_const(particles).field(fields::position);
     const ConstFieldView kind = std::as_const(particles).field(fields::kind);
@@ -307,7 +333,7 @@ void checkBoundaryRowsExtrapolateHydrostatics(Teuchos::FancyOStream& out, bool& 
     const FieldView p = particles.field(fields::pressure);
     for (int i = 0; i < particles.numLocal(); ++i) {
       rho(i) = rho0;
-      p(i) = kind(i) == static_cast<double>(ParticleKind::Fluid) ? rho0 * gravity * (height - x(i, Dim - 1)) : -1e9;
+      p(i) = kind(i) == static_cast<double>(ParticleKind::Fluid) ? exact(x, i) : -1e9;
     }
   }
   PressurePoissonSettings<Dim> s = settings<Dim>(0.0);
@@ -329,13 +355,15 @@ void checkBoundaryRowsExtrapolateHydrostatics(Teuchos::FancyOStream& out, bool& 
       continue;
     }
     ++wet;
-    worst = std::max(worst, std::abs(p(b) - rho0 * gravity * (height - x(b, Dim - 1))));
+    worst = std::max(worst, std::abs(p(b) - exact(x, b)));
   }
   const double scale = rho0 * gravity * height;
   worst = globalMax(*comm, worst) / scale;
-  out << Dim << "D tank: " << globalSum(*comm, wet) << " of " << globalSum(*comm, boundary)
-      << " wall and dummy particles with fluid in the support; largest |P_b - rho0 g (H - y_b)| / (rho0 g H) " << worst
-      << ", largest |P_b| of the others " << globalMax(*comm, dry) << "\n";
+  out << Dim << "D tank" << (moving ? ", walls accelerating" : "") << ": " << globalSum(*comm, wet) << " of "
+      << globalSum(*comm, boundary)
+      << " wall and dummy particles with fluid in the support; largest |P_b - rho0 (g - a).(x_b - x_s)| / "
+         "(rho0 g H) "
+      << worst << ", largest |P_b| of the others " << globalMax(*comm, dry) << "\n";
   TEST_COMPARE(globalSum(*comm, wet), >, 50);
   TEST_COMPARE(worst, <=, 1e-13);  // a weighted mean of ~50 terms of size rho0 g H
   TEST_EQUALITY_CONST(globalMax(*comm, dry), 0.0);
@@ -348,6 +376,14 @@ TEUCHOS_UNIT_TEST(PressurePoisson, BoundaryRowsExtrapolateHydrostatics2D)
 TEUCHOS_UNIT_TEST(PressurePoisson, BoundaryRowsExtrapolateHydrostatics3D)
 {
   checkBoundaryRowsExtrapolateHydrostatics<3>(out, success);
+}
+TEUCHOS_UNIT_TEST(PressurePoisson, BoundaryRowsOfAcceleratingWalls2D)
+{
+  checkBoundaryRowsExtrapolateHydrostatics<2>(out, success, {0.3 * 9.81, 0.5 * 9.81});
+}
+TEUCHOS_UNIT_TEST(PressurePoisson, BoundaryRowsOfAcceleratingWalls3D)
+{
+  checkBoundaryRowsExtrapolateHydrostatics<3>(out, success, {0.3 * 9.81, -0.2 * 9.81, 0.5 * 9.81});
 }
 
 }  // namespace

@@ -7,8 +7,13 @@
 // this tank's bottom. Without the correction the truncated supports at the
 // surface change the density by 3.8e-6 rho0 in the first step (measured with
 // it removed); with it the change must stay below 2e-7 rho0, 1.8 % of that
-// with a margin of 3 (measured 5.3e-8).
+// with a margin of 3 (measured 5.3e-8). And the density limits
+// (DualSPHysics' RhopOut): two fluid particles set outside [0.7, 1.3] rho0
+// are excluded in the step that sees them and gone after the next rebuild,
+// counted once in the summary; no other particle is lost.
 #include <cmath>
+#include <fstream>
+#include <iterator>
 #include <map>
 #include <sstream>
 
@@ -71,6 +76,49 @@ TEUCHOS_UNIT_TEST(Wcsph, StillTankKeepsItsHydrostaticDensity)
       << "\n";
   TEST_ASSERT(globalDeepest > 1e-4);  // the start is hydrostatic, not uniform
   TEST_ASSERT(globalLargest < 2e-7);
+}
+
+TEUCHOS_UNIT_TEST(Wcsph, ParticlesOutsideTheDensityLimitsAreExcluded)
+{
+  auto comm = Teuchos::DefaultComm<int>::getComm();
+  Teuchos::ParameterList input("Nami");
+  input.sublist("Scheme").set("Name", std::string("WCSPH"));
+  input.sublist("Scene").set("Particle Spacing", 0.02);
+  input.sublist("Time").set("Maximum Steps", 2);
+  input.sublist("Output").set("Snapshot Interval", 0.0);
+  const std::string directory = "wcsph_excluded_np" + std::to_string(comm->getSize());
+  input.sublist("Output").set("Directory", directory);
+  validateRunInput(input);
+  Simulation<2> sim(comm, input);
+  auto& particles = sim.particles();
+  const GlobalId before = particles.numGlobal();
+  const std::map<GlobalId, double> outside{{100, 0.65}, {200, 1.35}};  // two fluid lattice particles
+  {
+    const FieldView rho = particles.field(fields::density);
+    const FieldView rhoPrev = particles.field("density at the previous step");
+    const ConstFieldView kind = std::as_const(particles).field(fields::kind);
+    for (int i = 0; i < particles.numOwned(); ++i)
+      if (outside.count(particles.id(i))) {
+        TEST_EQUALITY_CONST(kind(i), static_cast<double>(ParticleKind::Fluid));
+        rho(i) = rhoPrev(i) = outside.at(particles.id(i)) * 1000.0;
+      }
+  }
+  std::ostringstream log;
+  sim.run(log);
+  int found = 0;
+  for (int i = 0; i < particles.numOwned(); ++i) found += outside.count(particles.id(i)) > 0;
+  int foundAll = 0;
+  Teuchos::reduceAll(*comm, Teuchos::REDUCE_SUM, found, Teuchos::outArg(foundAll));
+  out << before << " particles before, " << particles.numGlobal() << " after 2 steps; removed "
+      << sim.domain().counters().removed << "\n";
+  TEST_EQUALITY(particles.numGlobal(), before - 2);
+  TEST_EQUALITY(foundAll, 0);
+  TEST_EQUALITY(sim.domain().counters().removed, static_cast<GlobalId>(2));
+  if (comm->getRank() == 0) {
+    std::ifstream summary(directory + "/summary.json");
+    const std::string text((std::istreambuf_iterator<char>(summary)), std::istreambuf_iterator<char>());
+    TEST_ASSERT(text.find("\"particles excluded by density\": 2") != std::string::npos);
+  }
 }
 
 }  // namespace

@@ -42,6 +42,30 @@ foreach(scheme EISPH ISPH WCSPH)
     COMMAND ${NAMI_SYSTEM_PYTHON} ${here}/check_hydrostatic.py ${runs}/hydrostatic_${s} 0.3)
   set_tests_properties(acceptance_hydrostatic_${s} PROPERTIES FIXTURES_REQUIRED hydrostatic_${s} LABELS acceptance)
 endforeach()
+# The hydrostatic tank accelerating upward (Boundaries/Moving Wall, the whole
+# tank): a(t) rises to a0 = g/4 over 0.2 s (accelerating_tank_motion.txt, from
+# accelerating_tank_motion.py), then stays; at t = 0.8 s the tank has risen
+# 0.60 m and moves at 1.96 m/s. In its frame the water is still under the
+# effective gravity g + a0 = 12.2625 m/s^2: the same bounds as the tank at
+# rest, heights and velocities taken relative to the walls. The walls'
+# acceleration enters the wall pressure (Adami's g - a_w): without it the
+# bottom pressure would stay near rho g H.
+set(accelerating_tank --set "Time/End Time=0.8" --set "Scene/Particle Spacing=0.0075"
+    --set "Domain/Upper Corner={0.7, 1.4}" --set "Boundaries/Moving Wall/Enabled=true"
+    --set "Boundaries/Moving Wall/Region Lower Corner={-1, -1}" --set "Boundaries/Moving Wall/Region Upper Corner={2, 2}"
+    --set "Boundaries/Moving Wall/Direction={0, 1}" --set "Boundaries/Moving Wall/Motion=Table"
+    --set "Boundaries/Moving Wall/Table File=${here}/accelerating_tank_motion.txt")
+foreach(scheme EISPH ISPH WCSPH)
+  string(TOLOWER ${scheme} s)
+  nami_scheme_run(accelerating_tank_${s} hydrostatic_2d.xml ${scheme} ${hydrostatic_common} ${hydrostatic_${s}_options}
+                  ${accelerating_tank})
+  add_test(NAME acceptance_accelerating_tank_${s}
+    COMMAND ${NAMI_SYSTEM_PYTHON} ${here}/check_hydrostatic.py ${runs}/accelerating_tank_${s} 0.3 1000 12.2625
+            --moving-frame)
+  set_tests_properties(acceptance_accelerating_tank_${s} PROPERTIES FIXTURES_REQUIRED accelerating_tank_${s}
+                       LABELS acceptance)
+endforeach()
+
 foreach(scheme EISPH ISPH)
   string(TOLOWER ${scheme} s)
   nami_scheme_run(dam_break_${s} dam_break_2d.xml ${scheme} --set "Output/Snapshot Interval=0")
@@ -81,6 +105,23 @@ add_test(NAME acceptance_wcsph_restart_continues
           ${MPIEXEC_EXECUTABLE} ${NAMI_MPIEXEC_FLAGS} -- --set Scheme/Name=WCSPH
           --set "Physics/Turbulence Model=None" --set "Scheme/Verlet Euler Interval=30")
 set_tests_properties(acceptance_wcsph_restart_continues PROPERTIES PROCESSORS 3 LABELS acceptance TIMEOUT 900)
+
+# The piston wave maker (a moving wall) at d/dx = 10: 1200 steps take the
+# paddle through its whole stroke; EISPH and WCSPH to the bit at 1-3 ranks and
+# across a restart (the wall's rest positions and kinematics in the checkpoint).
+set(piston --set "Scene/Particle Spacing=0.01")
+foreach(scheme EISPH WCSPH)
+  string(TOLOWER ${scheme} s)
+  add_test(NAME acceptance_piston_${s}_rank_independence
+    COMMAND ${here}/rank_independence.sh $<TARGET_FILE:nami> ${inputs}/tsunami/piston_flume_2d.xml
+            ${runs}/piston_${s}_ranks ${scheme} ${MPIEXEC_EXECUTABLE} ${NAMI_MPIEXEC_FLAGS} -- ${piston})
+  set_tests_properties(acceptance_piston_${s}_rank_independence PROPERTIES PROCESSORS 3 LABELS acceptance
+                       TIMEOUT 900)
+endforeach()
+add_test(NAME acceptance_piston_restart_continues
+  COMMAND ${here}/restart_continues.sh $<TARGET_FILE:nami> ${inputs}/tsunami/piston_flume_2d.xml
+          ${runs}/piston_restart ${MPIEXEC_EXECUTABLE} ${NAMI_MPIEXEC_FLAGS} -- ${piston})
+set_tests_properties(acceptance_piston_restart_continues PROPERTIES PROCESSORS 3 LABELS acceptance TIMEOUT 900)
 
 add_test(NAME acceptance_isph_rank_agreement
   COMMAND ${here}/isph_rank_agreement.sh $<TARGET_FILE:nami> ${inputs}/dam_break_2d.xml ${runs}/isph_ranks

@@ -17,8 +17,13 @@ common=(--set "Output/Snapshot Interval=0" --set "Output/Checkpoint Interval=800
 cp -r "$work/whole" "$work/restarted"
 "$mpiexec" -np 3 "${mpi_flags[@]}" "$nami" "$deck" "${common[@]}" --set "Time/Maximum Steps=400" \
   --set "Output/Directory=$work/restarted" --restart "$work/restarted/checkpoint.h5" > "$work/restarted.log"
-for f in pressure_sensors.csv water_levels.csv; do
+series=()  # the probe series the deck has (at least one)
+for f in pressure_sensors.csv water_levels.csv tsunami_gauges.csv runup.csv; do
+  [ -f "$work/whole/$f" ] && series+=("$f")
+done
+[ ${#series[@]} -gt 0 ] || { echo "FAIL: the deck writes no probe series to compare"; exit 1; }
+for f in "${series[@]}"; do
   cmp "$work/whole/$f" "$work/restarted/$f" || { echo "FAIL: $f differs after the restart"; exit 1; }
 done
-echo "restart at step 800 on 3 ranks reproduces $(wc -l < "$work/whole/pressure_sensors.csv") rows to the bit"
+echo "restart at step 800 on 3 ranks reproduces ${series[*]}, $(wc -l < "$work/whole/${series[0]}") rows, to the bit"
 echo PASS

@@ -41,9 +41,10 @@ def runs():
                set={"Time/End Time": "1.0", "Output/Snapshot Interval": "0"})]
     # Both schemes at two resolutions; ISPH at 0.55/20 is the longest run of the suite (about 40 minutes
     # on 2 cores, 7.7 times the particle-steps of 0.55/12).
-    # WCSPH with the deck's settings (no SPS model in the deck): about 5.6 times EISPH's steps.
+    # WCSPH with the deck's settings (no SPS model in the deck) at dx = 0.55/12 only: it took 239 s there,
+    # 5 times EISPH's; at 0.55/20 it would take about 20 minutes.
     for spacing in (0.55 / 12, 0.55 / 20):
-        for scheme in ("EISPH", "ISPH", "WCSPH"):
+        for scheme in ("EISPH", "ISPH", "WCSPH") if spacing == 0.55 / 12 else ("EISPH", "ISPH"):
             out.append(Run(scheme=scheme, spacing=spacing, set={"Output/Snapshot Interval": "0"}))
     return out
 

@@ -46,6 +46,7 @@ import numpy as np
 
 from suite import Run
 from suite.readers import series
+from suite.waves import crest
 
 TITLE = "Solitary wave into a sponge (2D)"
 DECK = "deck.xml"
@@ -60,19 +61,6 @@ def runs():
     return [Run(scheme="EISPH", spacing=0.005),
             Run(scheme="ISPH", spacing=0.005),
             Run(scheme="EISPH", spacing=0.005, tag="nosponge", set=control)]
-
-
-def crest(t, eta, expected):
-    """Time and height of the vertex of the least-squares parabola near the
-    highest sample within 0.5 s of the expected crest time (so that a wave
-    reflected later is not taken for the incident one)."""
-    k = int(np.argmax(np.where(np.abs(t - expected) <= 0.5, eta, -np.inf)))
-    near = np.abs(t - t[k]) <= 0.1 + 1e-9
-    a, b, c = np.polyfit(t[near] - t[k], eta[near], 2)
-    if a >= 0.0:
-        return t[k], eta[k]
-    s = -b / (2.0 * a)
-    return t[k] + s, c - b * b / (4.0 * a)
 
 
 def metrics(run, out_dir):

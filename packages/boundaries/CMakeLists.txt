@@ -1,0 +1,3 @@
+nami_add_package(boundaries
+  SOURCES WallMotion.cpp MovingWall.cpp
+  DEPENDS Nami::core)

@@ -1,0 +1,95 @@
+"""A solitary wave made by a piston wave maker (inputs/tsunami/piston_flume_2d.xml).
+
+The flume's left wall moves by Goring's (1978) solitary-wave paddle law
+(Boundaries/Moving Wall, boundaries/WallMotion.hpp) for H = 0.02 m on
+d = 0.1 m (H/d = 0.2): stroke S = 0.103 m in 1.90 s, the crest leaving the
+paddle at t = 0.952 s from x = S / 2. Tsunami gauges G1, G2, G3 stand 5, 10
+and 15 d from there. The reference is the analytic solitary wave the paddle
+is driven for, which nobody here computed: height H, celerity
+c = sqrt(g (d + H)).
+
+Metrics (from tsunami_gauges.csv, sampled every 0.01 s; eta from the still
+water read at G3 over t = 0.1-0.4 s, before the wave reaches it, as in
+verification/cases/sponge_reflection):
+  height_error   |crest height at G2 / H - 1| (after 10 d of travel)
+  speed_error    |c_m / c - 1|, c_m = 10 d / (crest time at G3 - at G1)
+  height_G1, height_G3   the crest heights at 5 and 15 d, over H (reported)
+(crest time and height: suite/waves.py).
+
+Bounds: the issue's, 5 % on each. Quick run: EISPH at d/dx = 20 (about
+30 s on 2 ranks here).
+"""
+import math
+
+from suite import Run
+from suite.readers import series
+from suite.waves import crest
+
+TITLE = "Piston wave maker: a solitary wave after 10 d (2D)"
+DECK = "../../../inputs/tsunami/piston_flume_2d.xml"
+REFERENCE = "analytic solitary wave of the paddle law: height H, celerity c = sqrt(g (d + H))."
+H, D, G = 0.02, 0.1, 9.81
+K = math.sqrt(3.0 * H / (4.0 * D ** 3))
+C = math.sqrt(G * (D + H))
+STROKE = 2.0 * H * math.tanh(3.8) / (D * K)
+CREST_TIME = (3.8 / K) / C + H * math.tanh(3.8) / (C * D * K)  # the paddle at s = 0: half its motion
+GAUGES = {"G1": STROKE / 2 + 5 * D, "G2": STROKE / 2 + 10 * D, "G3": STROKE / 2 + 15 * D}
+
+
+def runs():
+    out = [Run(scheme=s, spacing=0.005, quick=(s == "EISPH"), set={"Output/Snapshot Interval": "0"})
+           for s in ("EISPH", "ISPH", "WCSPH")]
+    out += [Run(scheme="EISPH", spacing=dx, set={"Output/Snapshot Interval": "0"}) for dx in (0.01, 0.0025)]
+    return out
+
+
+def metrics(run, out_dir):
+    names, d = series(out_dir, "tsunami_gauges")
+    t = d[:, 0]
+    raw = {g: d[:, names.index(f"{g} eta[m]")] for g in GAUGES}
+    still = raw["G3"][(t >= 0.1) & (t <= 0.4)].mean()
+    found = {g: crest(t, raw[g] - still, CREST_TIME + (x - STROKE / 2) / C) for g, x in GAUGES.items()}
+    return {
+        "height_error": abs(found["G2"][1] / H - 1.0),
+        "speed_error": abs((GAUGES["G3"] - GAUGES["G1"]) / (found["G3"][0] - found["G1"][0]) / C - 1.0),
+        "height_G1": found["G1"][1] / H,
+        "height_G3": found["G3"][1] / H,
+    }
+
+
+PRIMARY = "height_error"
+BOUNDS = {"height_error": 0.05, "speed_error": 0.05}
+
+
+def figures(rows, fig_dir):
+    import os
+
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    import numpy as np
+    done = [r for r in rows if r["status"] == "completed"]
+    if not done:
+        return []
+    fig, axes = plt.subplots(3, 1, figsize=(8, 7), sharex=True)
+    gamma = math.sqrt(3.0 * H / (4.0 * D))
+    for ax, (g, x) in zip(axes, GAUGES.items()):
+        tt = np.linspace(0.0, 2.8, 1000)
+        ax.plot(tt, H / np.cosh(gamma / D * C * (tt - CREST_TIME - (x - STROKE / 2) / C)) ** 2, color="0.4",
+                lw=1.5, label="analytic")
+        for r in sorted(done, key=lambda r: (r["scheme"], -r["spacing"])):
+            names, d = series(r["out_dir"], "tsunami_gauges")
+            t = d[:, 0]
+            eta = d[:, names.index(f"{g} eta[m]")]
+            eta = eta - d[(t >= 0.1) & (t <= 0.4), names.index("G3 eta[m]")].mean()
+            ax.plot(t, eta, lw=0.9, label=f"{r['scheme']} d/dx {D / r['spacing']:.0f}")
+        ax.set_ylabel(f"{g} eta (m)")
+        ax.set_title(f"{g}: {(x - STROKE / 2) / D:.0f} d from the paddle's crest position", fontsize=9)
+        ax.grid(alpha=0.3)
+    axes[0].legend(fontsize=7, ncol=3)
+    axes[-1].set_xlabel("t (s)")
+    fig.tight_layout()
+    fig.savefig(os.path.join(fig_dir, "piston_flume_gauges.png"), dpi=110)
+    plt.close(fig)
+    return [("piston_flume_gauges.png", "Piston-made solitary wave at 5, 10, 15 d: the schemes against the analytic "
+             "wave. `run_suite.py --build build --cases piston_flume`")]
