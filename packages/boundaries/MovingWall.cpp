@@ -67,20 +67,36 @@ std::pair<Point<Dim>, Point<Dim>> MovingWall<Dim>::sweptBox(const ParticleSet<Di
   return box;
 }
 
+namespace {
 template <int Dim>
-void MovingWall<Dim>::setKinematics(ParticleSet<Dim>& particles, double t) const
+void setWallVelocity(ParticleSet<Dim>& particles, const Point<Dim>& direction, double v, double dv)
 {
   const ConstFieldView moving = std::as_const(particles).field(fields::movingWall);
   const FieldView u = particles.field(fields::velocity);
   const FieldView acceleration = particles.field(fields::wallAcceleration);
-  const double v = settings_.motion->velocity(t), dv = settings_.motion->acceleration(t);
   for (int i = 0; i < particles.numOwned(); ++i) {
     if (moving(i) == 0.0) continue;
     for (int a = 0; a < Dim; ++a) {
-      u(i, a) = v * settings_.direction[a];
-      acceleration(i, a) = dv * settings_.direction[a];
+      u(i, a) = v * direction[a];
+      acceleration(i, a) = dv * direction[a];
     }
   }
+}
+}  // namespace
+
+template <int Dim>
+void MovingWall<Dim>::setStepKinematics(ParticleSet<Dim>& particles, double t0, double t1) const
+{
+  const WallMotion& m = *settings_.motion;
+  setWallVelocity<Dim>(particles, settings_.direction, (m.displacement(t1) - m.displacement(t0)) / (t1 - t0),
+                       m.acceleration(0.5 * (t0 + t1)));
+}
+
+template <int Dim>
+void MovingWall<Dim>::setKinematics(ParticleSet<Dim>& particles, double t) const
+{
+  setWallVelocity<Dim>(particles, settings_.direction, settings_.motion->velocity(t),
+                       settings_.motion->acceleration(t));
 }
 
 template <int Dim>

@@ -4,6 +4,7 @@
 //
 //   x_b(t) = x_b(0) + X(t) e,  u_b(t) = X'(t) e,  a_b(t) = X''(t) e,
 //
+// (over a step, the velocity that carries it from one position to the next)
 // with X(t) from a WallMotion (a piston wave maker, a moving tank). The
 // particles carry the motion in fields, so that it moves with them between
 // ranks and into checkpoints: "moving wall" (1 on the moving particles),
@@ -50,6 +51,12 @@ class MovingWall {
   /// Sets velocity and wall acceleration of the owned marked particles to the
   /// motion's at time t; positions are left as they are.
   void setKinematics(ParticleSet<Dim>& particles, double t) const;
+
+  /// For a step from t0 to t1: the velocity that carries the wall from its
+  /// position at t0 to that at t1, (X(t1) - X(t0)) / (t1 - t0) e, so that fluid
+  /// moved by the velocity the step gives it keeps its distance from the wall;
+  /// the acceleration at the step's middle.
+  void setStepKinematics(ParticleSet<Dim>& particles, double t0, double t1) const;
 
   /// Moves the owned marked particles to x_b(0) + X(t) e.
   void moveTo(ParticleSet<Dim>& particles, double t) const;

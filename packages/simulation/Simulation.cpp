@@ -332,9 +332,10 @@ void Simulation<Dim>::timeLoop(std::ostream& log)
       dt = remaining;
     else if (dt > 0.5 * remaining)
       dt = 0.5 * remaining;
-    // A moving wall has the step's end-time velocity and acceleration during
-    // the step and is moved to its end-time position after it (doc/theory.md).
-    if (movingWall_) movingWall_->setKinematics(*particles_, time_ + dt);
+    // A moving wall has the velocity that carries it over the step, and the
+    // acceleration of the step's middle; it is moved to its end-time position
+    // after the step (doc/theory.md section 14).
+    if (movingWall_) movingWall_->setStepKinematics(*particles_, time_, time_ + dt);
     const StepReport report = scheme_->advance(dt);
     if (movingWall_) movingWall_->moveTo(*particles_, time_ + dt);
     if (sponge_) applySponge(*particles_, *sponge_, dt);

@@ -16,8 +16,14 @@ verification/cases/sponge_reflection):
   height_G1, height_G3   the crest heights at 5 and 15 d, over H (reported)
 (crest time and height: suite/waves.py).
 
-Bounds: the issue's, 5 % on each. Quick run: EISPH at d/dx = 20 (about
-30 s on 2 ranks here).
+Bounds: the issue's, 5 % on each. Quick run: EISPH at d/dx = 20 (105 s on
+2 ranks here, beside other work).
+
+Measured (2026-12-16, 2 ranks; verification/findings.md): at d/dx = 20 the
+crest at G1, G2, G3 is 0.93, 0.89, 0.89 H (EISPH), 1.30, 1.29, 1.19 H (ISPH) and
+0.95, 0.93, 0.88 H (WCSPH); the speed is within 0.5 % (EISPH), 4.7 % (ISPH) and
+3.3 % (WCSPH). EISPH at d/dx = 10 is 30 % low at G2. The height at 10 d is
+a known defect for all three: recorded, not loosened.
 """
 import math
 
@@ -59,6 +65,9 @@ def metrics(run, out_dir):
 
 PRIMARY = "height_error"
 BOUNDS = {"height_error": 0.05, "speed_error": 0.05}
+# EISPH's crest is 11 % low after 10 d at d/dx = 20 (30 % at d/dx = 10), ISPH's 29 % high,
+# WCSPH's 7 % low: see the docstring and verification/findings.md.
+KNOWN_DEFECTS = {"height_error": 0.05}
 
 
 def figures(rows, fig_dir):
