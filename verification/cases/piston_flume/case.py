@@ -8,9 +8,12 @@ and 15 d from there. The reference is the analytic solitary wave the paddle
 is driven for, which nobody here computed: height H, celerity
 c = sqrt(g (d + H)).
 
-Metrics (from tsunami_gauges.csv, sampled every 0.01 s; eta from the still
-water read at G3 over t = 0.1-0.4 s, before the wave reaches it, as in
-verification/cases/sponge_reflection):
+Metrics (from tsunami_gauges.csv, sampled every 0.01 s). Each gauge's eta
+is taken from its own still-water reading over the 0.3 s before the
+analytic wave reaches 1 % of H there: the free surface settles as the run
+starts (EISPH's reading sinks by 1.3 mm, a quarter spacing, in the first
+second; ISPH's swings by 3 mm), so a level read elsewhere or earlier would
+count that settling as wave height.
   height_error   |crest height at G2 / H - 1| (after 10 d of travel)
   speed_error    |c_m / c - 1|, c_m = 10 d / (crest time at G3 - at G1)
   height_G1, height_G3   the crest heights at 5 and 15 d, over H (reported)
@@ -20,10 +23,10 @@ Bounds: the issue's, 5 % on each. Quick run: EISPH at d/dx = 20 (105 s on
 2 ranks here, beside other work).
 
 Measured (2026-12-16, 2 ranks; verification/findings.md): at d/dx = 20 the
-crest at G1, G2, G3 is 0.93, 0.89, 0.89 H (EISPH), 1.30, 1.29, 1.19 H (ISPH) and
-0.95, 0.93, 0.88 H (WCSPH); the speed is within 0.5 % (EISPH), 4.7 % (ISPH) and
-3.3 % (WCSPH). EISPH at d/dx = 10 is 30 % low at G2. The height at 10 d is
-a known defect for all three: recorded, not loosened.
+crest at G1, G2, G3 is 0.95, 0.95, 0.96 H (EISPH), 0.92, 0.98, 0.91 H (ISPH)
+and 0.95, 0.92, 0.87 H (WCSPH); the speed is within 0.5 % (EISPH), 4.7 %
+(ISPH) and 3.3 % (WCSPH). EISPH at d/dx = 10: 0.79, 0.86, 0.90 H. The height
+at 10 d is a known defect (EISPH 5.5 %, WCSPH 7.7 %): recorded, not loosened.
 """
 import math
 
@@ -49,12 +52,22 @@ def runs():
     return out
 
 
+def crest_time(x):
+    """When the analytic crest passes x."""
+    return CREST_TIME + (x - STROKE / 2) / C
+
+
+def still_level(t, eta, x):
+    """The gauge's mean reading over the 0.3 s before the analytic wave reaches 1 % of H at x."""
+    front = crest_time(x) - math.acosh(10.0) / (K * C)  # sech^2 = 0.01
+    return eta[(t >= front - 0.3) & (t <= front)].mean()
+
+
 def metrics(run, out_dir):
     names, d = series(out_dir, "tsunami_gauges")
     t = d[:, 0]
     raw = {g: d[:, names.index(f"{g} eta[m]")] for g in GAUGES}
-    still = raw["G3"][(t >= 0.1) & (t <= 0.4)].mean()
-    found = {g: crest(t, raw[g] - still, CREST_TIME + (x - STROKE / 2) / C) for g, x in GAUGES.items()}
+    found = {g: crest(t, raw[g] - still_level(t, raw[g], x), crest_time(x)) for g, x in GAUGES.items()}
     return {
         "height_error": abs(found["G2"][1] / H - 1.0),
         "speed_error": abs((GAUGES["G3"] - GAUGES["G1"]) / (found["G3"][0] - found["G1"][0]) / C - 1.0),
@@ -65,8 +78,8 @@ def metrics(run, out_dir):
 
 PRIMARY = "height_error"
 BOUNDS = {"height_error": 0.05, "speed_error": 0.05}
-# EISPH's crest is 11 % low after 10 d at d/dx = 20 (30 % at d/dx = 10), ISPH's 29 % high,
-# WCSPH's 7 % low: see the docstring and verification/findings.md.
+# EISPH's crest is 5.5 % low after 10 d at d/dx = 20 (14 % at d/dx = 10), WCSPH's 7.7 %
+# (ISPH's 1.5 %): see the docstring and verification/findings.md.
 KNOWN_DEFECTS = {"height_error": 0.05}
 
 
@@ -90,7 +103,7 @@ def figures(rows, fig_dir):
             names, d = series(r["out_dir"], "tsunami_gauges")
             t = d[:, 0]
             eta = d[:, names.index(f"{g} eta[m]")]
-            eta = eta - d[(t >= 0.1) & (t <= 0.4), names.index("G3 eta[m]")].mean()
+            eta = eta - still_level(t, eta, x)
             ax.plot(t, eta, lw=0.9, label=f"{r['scheme']} d/dx {D / r['spacing']:.0f}")
         ax.set_ylabel(f"{g} eta (m)")
         ax.set_title(f"{g}: {(x - STROKE / 2) / D:.0f} d from the paddle's crest position", fontsize=9)
