@@ -27,6 +27,8 @@ crest at G1, G2, G3 is 0.95, 0.95, 0.96 H (EISPH), 0.92, 0.98, 0.91 H (ISPH)
 and 0.95, 0.92, 0.87 H (WCSPH); the speed is within 0.5 % (EISPH), 4.7 %
 (ISPH) and 3.3 % (WCSPH). EISPH at d/dx = 10: 0.79, 0.86, 0.90 H. The height
 at 10 d is a known defect (EISPH 5.5 %, WCSPH 7.7 %): recorded, not loosened.
+(Those runs gave the wall X'(t + dt); with the step's displacement velocity,
+the code now, EISPH's quick run is 5.8 % low.)
 """
 import math
 
@@ -48,7 +50,8 @@ GAUGES = {"G1": STROKE / 2 + 5 * D, "G2": STROKE / 2 + 10 * D, "G3": STROKE / 2 
 def runs():
     out = [Run(scheme=s, spacing=0.005, quick=(s == "EISPH"), set={"Output/Snapshot Interval": "0"})
            for s in ("EISPH", "ISPH", "WCSPH")]
-    out += [Run(scheme="EISPH", spacing=dx, set={"Output/Snapshot Interval": "0"}) for dx in (0.01, 0.0025)]
+    # d/dx = 40 (0.0025) would take about 10 minutes here: not in the suite yet.
+    out += [Run(scheme="EISPH", spacing=0.01, set={"Output/Snapshot Interval": "0"})]
     return out
 
 

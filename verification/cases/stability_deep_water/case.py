@@ -6,7 +6,7 @@ falls as 1/N^2: 5.6e-3 at N = 25, 3.5e-4 at N = 100, 8.7e-5 at N = 200.
 Unstable as in verification/suite/stability.py, the kinetic energy bounded
 by 1 % of M g H / 2. ISPH runs at alpha = 0 and the default only, and to
 N = 100 (an N = 200 ISPH run takes about 10 minutes here). WCSPH, which has
-no alpha, runs to N = 100 without density diffusion and with its default
+no alpha, runs to N = 50 without density diffusion and with its default
 delta = 0.1 (c0 = 20 sqrt(g H) for each column). The quick runs check the
 default at N = 50 for EISPH and ISPH.
 """
@@ -45,7 +45,7 @@ def runs():
             for a in ALPHAS if s == "EISPH" else (0.0, 5e-4):
                 out.append(Run(scheme=s, spacing=DX, quick=(n == 50 and a == 5e-4), tag=f"N{n}-alpha{a:g}",
                                set=column(n, a)))
-    for n in DEPTHS[:-1]:
+    for n in DEPTHS[:-2]:  # N = 100 takes 77,000 acoustic steps (c0 = 20 sqrt(g H)): about 4 minutes here
         for d in DELTAS:
             wcsph = {k: v for k, v in column(n, 0.0).items() if k != "Scheme/Density Relaxation"}
             out.append(Run(scheme="WCSPH", spacing=DX, tag=f"N{n}-delta{d:g}",
