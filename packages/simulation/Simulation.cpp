@@ -347,10 +347,11 @@ void Simulation<Dim>::timeLoop(std::ostream& log)
     totals_.maxSolverIterations = std::max(totals_.maxSolverIterations, report.iterations);
     if (report.residual > 0.0) totals_.iterativeSolver = true;
 
-    Teuchos::RCP<Teuchos::TimeMonitor> checks =
-        Teuchos::rcp(new Teuchos::TimeMonitor(*Teuchos::TimeMonitor::getNewTimer("Nami: blow-up check")));
-    const BlowUp blowUp = checkForBlowUp(*particles_, bounds);
-    checks = Teuchos::null;
+    BlowUp blowUp;
+    {
+      Teuchos::TimeMonitor tm(*Teuchos::TimeMonitor::getNewTimer("Nami: blow-up check"));
+      blowUp = checkForBlowUp(*particles_, bounds);
+    }
     if (blowUp.found) {
       if (snapshots_) snapshots_->write(*particles_, time_, step_);
       std::ostringstream os;

@@ -75,12 +75,10 @@ SchemeScalars WcsphScheme<Dim>::checkpointScalars() const
   double all[2] = {0.0, 0.0};
   const double mine[2] = {largestAcceleration_, largestSpeed_};
   Teuchos::reduceAll(*particles_.comm(), Teuchos::REDUCE_MAX, 2, mine, all);
-  GlobalId excluded = 0;
-  Teuchos::reduceAll(*particles_.comm(), Teuchos::REDUCE_SUM, excluded_, Teuchos::outArg(excluded));
   return {{"steps", static_cast<double>(steps_)},
           {"largest acceleration", all[0]},
           {"largest speed", all[1]},
-          {"particles excluded by density", static_cast<double>(excluded)}};
+          {"particles excluded by density", static_cast<double>(excludedTotal())}};
 }
 
 template <int Dim>
@@ -242,6 +240,14 @@ StepReport WcsphScheme<Dim>::advance(double dt)
 }
 
 template <int Dim>
+GlobalId WcsphScheme<Dim>::excludedTotal() const
+{
+  GlobalId all = 0;
+  Teuchos::reduceAll(*particles_.comm(), Teuchos::REDUCE_SUM, excluded_, Teuchos::outArg(all));
+  return all;
+}
+
+template <int Dim>
 void WcsphScheme<Dim>::excludeOutOfRange()
 {
   if (settings_.densityLower == 0.0 && settings_.densityUpper == 0.0) return;
@@ -281,9 +287,7 @@ double WcsphScheme<Dim>::timeStepLimit() const
 template <int Dim>
 SummaryEntries WcsphScheme<Dim>::summary() const
 {
-  GlobalId excluded = 0;
-  Teuchos::reduceAll(*particles_.comm(), Teuchos::REDUCE_SUM, excluded_, Teuchos::outArg(excluded));
-  return {{"particles excluded by density", static_cast<long>(excluded)},
+  return {{"particles excluded by density", static_cast<long>(excludedTotal())},
           {"sound speed", settings_.state.soundSpeed},
           {"density diffusion", settings_.densityDiffusion},
           {"artificial viscosity", settings_.artificialViscosity},

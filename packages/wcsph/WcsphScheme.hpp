@@ -72,6 +72,8 @@ class WcsphScheme : public Scheme<Dim> {
   /// domain box on a non-periodic axis, at rest at rho0, so that the next
   /// rebuild removes them (as a particle leaving the domain); counts them.
   void excludeOutOfRange();
+  /// Collective: the particles excluded so far, over all ranks.
+  GlobalId excludedTotal() const;
 
   ParticleSet<Dim>& particles_;
   ParticleDomain<Dim>& domain_;
