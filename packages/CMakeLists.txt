@@ -2,9 +2,9 @@
 # <- simulation; boundaries (core) <- simulation.
 add_subdirectory(input)
 add_subdirectory(core)
-add_subdirectory(boundaries)
 add_subdirectory(partition)
 add_subdirectory(neighbors)
+add_subdirectory(boundaries)
 add_subdirectory(terrain)
 add_subdirectory(scene)
 add_subdirectory(operators)

@@ -1,3 +1,3 @@
 nami_add_package(boundaries
-  SOURCES WallMotion.cpp MovingWall.cpp
-  DEPENDS Nami::core)
+  SOURCES CubicSpline.cpp TableFile.cpp WallMotion.cpp MovingWall.cpp InflowSeries.cpp OpenBoundary.cpp
+  DEPENDS Nami::core Nami::neighbors)

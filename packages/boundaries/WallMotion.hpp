@@ -30,6 +30,8 @@
 #include <utility>
 #include <vector>
 
+#include "boundaries/CubicSpline.hpp"
+
 namespace nami {
 
 class WallMotion {
@@ -84,13 +86,10 @@ class TabulatedMotion final : public WallMotion {
   double acceleration(double t) const override;
   std::pair<double, double> range() const override { return range_; }
 
-  double startTime() const { return t_.front(); }
+  double startTime() const { return spline_.firstTime(); }
 
  private:
-  /// The interval [t_k, t_k+1] holding t (t inside the table).
-  std::size_t interval(double t) const;
-
-  std::vector<double> t_, x_, m_;  ///< samples and the spline's second derivatives
+  CubicSpline spline_;
   std::pair<double, double> range_;
 };
 

@@ -167,6 +167,31 @@ void ParticleSet<Dim>::redistribute(const Redistribution& plan)
   adoptIds();
 }
 
+template <int Dim>
+int ParticleSet<Dim>::append(const std::vector<GlobalId>& newIds)
+{
+  const int first = numOwned_;
+  std::vector<GlobalId> ids(ids_, ids_ + numOwned_);
+  ids.insert(ids.end(), newIds.begin(), newIds.end());
+  auto newOwned = mapOf<Map>(ids, comm_);
+  for (auto& [name, f] : fields_) {
+    auto grown = Teuchos::rcp(new MultiVector(newOwned, f->components, true));
+    {
+      auto from = f->owned->getLocalViewHost(Tpetra::Access::ReadOnly);
+      auto to = grown->getLocalViewHost(Tpetra::Access::ReadWrite);
+      for (int c = 0; c < f->components; ++c)
+        for (int i = 0; i < first; ++i) to(i, c) = from(i, c);
+    }
+    f->local = grown;
+    f->owned = grown->offsetViewNonConst(newOwned, 0);
+  }
+  halo_ = Teuchos::null;
+  ownedMap_ = newOwned;
+  overlapMap_ = newOwned;
+  adoptIds();
+  return first;
+}
+
 NAMI_INSTANTIATE_FOR_DIMENSIONS(ParticleSet)
 
 }  // namespace nami

@@ -88,6 +88,12 @@ class ParticleSet {
   /// Moves to a new owned/ghost distribution, carrying every field along.
   void redistribute(const Redistribution& plan);
 
+  /// Collective: adds owned particles with the given new IDs (unused on
+  /// every rank) after the owned ones, every field zero there, and drops the
+  /// ghosts (a rebuild makes them again). Returns the local index of the
+  /// first new particle.
+  int append(const std::vector<GlobalId>& newIds);
+
  private:
   struct Field;
   Field& find(const std::string& name) const;

@@ -1,5 +1,6 @@
 #include "neighbors/ParticleDomain.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include <Teuchos_CommHelpers.hpp>
@@ -58,11 +59,11 @@ void ParticleDomain<Dim>::wrapPositions()
 }
 
 template <int Dim>
-void ParticleDomain<Dim>::migrate()
+void ParticleDomain<Dim>::migrate(const std::vector<GlobalId>& discard)
 {
   auto result = [&] {
     Teuchos::TimeMonitor timer(*Teuchos::TimeMonitor::getNewTimer("Nami: rebuild: plan"));
-    return planRedistribution(particles_, grid_, owner_, settings_.outflow);
+    return planRedistribution(particles_, grid_, owner_, settings_.outflow, discard);
   }();
   {
     Teuchos::TimeMonitor timer(*Teuchos::TimeMonitor::getNewTimer("Nami: rebuild: migrate + ghosts"));
@@ -70,21 +71,25 @@ void ParticleDomain<Dim>::migrate()
   }
   lastRemoved_.insert(lastRemoved_.end(), result.removedIds.begin(), result.removedIds.end());
   lastDeleted_.insert(lastDeleted_.end(), result.deletedIds.begin(), result.deletedIds.end());
-  const GlobalId mine[2] = {result.removedLocal, result.deletedLocal};
-  GlobalId all[2] = {0, 0};
-  Teuchos::reduceAll(*particles_.comm(), Teuchos::REDUCE_SUM, 2, mine, all);
+  const GlobalId mine[3] = {result.removedLocal, result.deletedLocal, result.discardedLocal};
+  GlobalId all[3] = {0, 0, 0};
+  Teuchos::reduceAll(*particles_.comm(), Teuchos::REDUCE_SUM, 3, mine, all);
   counters_.removed += all[0];
   counters_.deleted += all[1];
+  counters_.discarded += all[2];
 }
 
 template <int Dim>
-void ParticleDomain<Dim>::rebuild()
+void ParticleDomain<Dim>::rebuild(std::vector<GlobalId> discard)
 {
   wrapPositions();
   lastRemoved_.clear();
   lastDeleted_.clear();
   if (owner_.empty()) repartition();
-  migrate();
+  discard.insert(discard.end(), pending_.begin(), pending_.end());
+  pending_.clear();
+  std::sort(discard.begin(), discard.end());
+  migrate(discard);
   if (particles_.comm()->getSize() > 1 && imbalance() > settings_.imbalanceThreshold) {
     repartition();
     migrate();

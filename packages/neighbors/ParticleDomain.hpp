@@ -43,9 +43,10 @@ struct DomainSettings {
 struct RebuildCounters {
   int rebuilds = 0;
   int repartitions = 0;
-  GlobalId removed = 0;  ///< particles that left the domain box, over all ranks
-  GlobalId wrapped = 0;  ///< particles brought back across a periodic face, over all ranks
-  GlobalId deleted = 0;  ///< fluid particles deleted beyond the outflow plane, over all ranks
+  GlobalId removed = 0;    ///< particles that left the domain box, over all ranks
+  GlobalId wrapped = 0;    ///< particles brought back across a periodic face, over all ranks
+  GlobalId deleted = 0;    ///< fluid particles deleted beyond the outflow plane, over all ranks
+  GlobalId discarded = 0;  ///< particles a caller asked rebuild() to drop, over all ranks
 };
 
 template <int Dim>
@@ -53,8 +54,16 @@ class ParticleDomain {
  public:
   ParticleDomain(ParticleSet<Dim>& particles, const DomainSettings<Dim>& settings);
 
-  /// Collective: repartitions if needed, migrates, rebuilds ghosts and the list.
-  void rebuild();
+  /// Collective: repartitions if needed, migrates, rebuilds ghosts and the
+  /// list; owned particles whose IDs are in `discard` are dropped (counted
+  /// as discarded).
+  void rebuild(std::vector<GlobalId> discard = {});
+  /// Owned particles to drop at the next rebuild, whenever it comes (the
+  /// caller keeps them from acting until then); counted as discarded.
+  void discardAtNextRebuild(const std::vector<GlobalId>& ids)
+  {
+    pending_.insert(pending_.end(), ids.begin(), ids.end());
+  }
   /// Collective: true when some particle moved more than skin/2 since the
   /// last rebuild, or a fluid particle stands beyond the outflow plane.
   bool needsRebuild() const;
@@ -71,11 +80,13 @@ class ParticleDomain {
   const std::vector<GlobalId>& lastDeleted() const { return lastDeleted_; }
   /// max/mean of owned work over ranks (collective): particles weighted by kind.
   double imbalance() const;
+  /// The rank that owns the cell holding p (p inside the domain box).
+  int ownerOf(const Point<Dim>& p) const { return owner_[grid_.idOf(grid_.cellOf(p))]; }
 
  private:
   void repartition();
   void wrapPositions();
-  void migrate();
+  void migrate(const std::vector<GlobalId>& discard = {});
   double work(int i, ConstFieldView kind) const;
 
   ParticleSet<Dim>& particles_;
@@ -86,6 +97,7 @@ class ParticleDomain {
   std::vector<double> positionsAtRebuild_;
   std::vector<GlobalId> lastRemoved_;
   std::vector<GlobalId> lastDeleted_;
+  std::vector<GlobalId> pending_;  ///< discardAtNextRebuild()'s
   RebuildCounters counters_;
 };
 

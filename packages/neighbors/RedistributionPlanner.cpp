@@ -43,7 +43,8 @@ std::vector<Record> exchangeRecords(const std::vector<std::vector<Record>>& outg
 template <int Dim>
 RedistributionResult<Dim> planRedistribution(const ParticleSet<Dim>& particles, const CellGrid<Dim>& grid,
                                              const std::vector<int>& cellOwner,
-                                             const std::optional<OutflowPlane>& outflow)
+                                             const std::optional<OutflowPlane>& outflow,
+                                             const std::vector<GlobalId>& discard)
 {
   const auto& comm = *particles.comm();
   const int me = comm.getRank();
@@ -55,6 +56,10 @@ RedistributionResult<Dim> planRedistribution(const ParticleSet<Dim>& particles, 
   std::vector<std::vector<Record>> outgoing(size);
   std::vector<int> ghostRanks;
   for (int i = 0; i < particles.numOwned(); ++i) {
+    if (!discard.empty() && std::binary_search(discard.begin(), discard.end(), particles.id(i))) {
+      ++result.discardedLocal;
+      continue;
+    }
     Point<Dim> p;
     for (int a = 0; a < Dim; ++a) p[a] = x(i, a);
     if (!grid.contains(p)) {  // also catches NaN coordinates
@@ -101,8 +106,10 @@ RedistributionResult<Dim> planRedistribution(const ParticleSet<Dim>& particles, 
 }
 
 template RedistributionResult<2> planRedistribution<2>(const ParticleSet<2>&, const CellGrid<2>&,
-                                                       const std::vector<int>&, const std::optional<OutflowPlane>&);
+                                                       const std::vector<int>&, const std::optional<OutflowPlane>&,
+                                                       const std::vector<GlobalId>&);
 template RedistributionResult<3> planRedistribution<3>(const ParticleSet<3>&, const CellGrid<3>&,
-                                                       const std::vector<int>&, const std::optional<OutflowPlane>&);
+                                                       const std::vector<int>&, const std::optional<OutflowPlane>&,
+                                                       const std::vector<GlobalId>&);
 
 }  // namespace nami

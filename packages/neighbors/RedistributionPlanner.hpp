@@ -21,13 +21,16 @@ struct RedistributionResult {
   std::vector<GlobalId> removedIds;
   GlobalId deletedLocal = 0;  ///< owned fluid particles of this rank beyond the outflow plane (not in the plan)
   std::vector<GlobalId> deletedIds;
+  GlobalId discardedLocal = 0;  ///< owned particles of this rank named in `discard` (not in the plan)
 };
 
 /// Collective. Owned particles end up ordered by the Z-order of their cell,
-/// then by ID; ghosts are blocked by owning rank, then ordered by ID.
+/// then by ID; ghosts are blocked by owning rank, then ordered by ID. Owned
+/// particles whose IDs are in `discard` (sorted) are dropped.
 template <int Dim>
 RedistributionResult<Dim> planRedistribution(const ParticleSet<Dim>& particles, const CellGrid<Dim>& grid,
                                              const std::vector<int>& cellOwner,
-                                             const std::optional<OutflowPlane>& outflow = std::nullopt);
+                                             const std::optional<OutflowPlane>& outflow = std::nullopt,
+                                             const std::vector<GlobalId>& discard = {});
 
 }  // namespace nami

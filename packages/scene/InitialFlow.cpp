@@ -11,6 +11,7 @@ namespace nami {
 
 namespace {
 const char* taylorGreen = "Taylor-Green";
+const char* uniform = "Uniform";
 
 bool asks(const Teuchos::ParameterList& scene, const char* name)
 {
@@ -25,12 +26,15 @@ double blockSide(const Teuchos::ParameterList& scene, int axis)
 }
 }  // namespace
 
-void declareInitialFlowParameters(Teuchos::ParameterList& scene)
+void declareInitialFlowParameters(Teuchos::ParameterList& scene, int dim)
 {
-  addEnum(scene, "Initial Velocity", "Zero", {"Zero", taylorGreen},
-          "Fluid velocity at t = 0: at rest, or the Taylor-Green vortex u = -U cos(kx) sin(ky), v = U sin(kx) "
+  addEnum(scene, "Initial Velocity", "Zero", {"Zero", uniform, taylorGreen},
+          "Fluid velocity at t = 0: at rest, Uniform Velocity everywhere (a current), or the Taylor-Green vortex u = "
+          "-U cos(kx) sin(ky), v = U sin(kx) "
           "cos(ky) with k = 2 pi / L on a Block square in x and y of side L (x, y from its lower corner); with "
           "Initial Pressure = Taylor-Green, p = -(rho0 U^2 / 4)(cos 2kx + cos 2ky)");
+  addPoint(scene, "Uniform Velocity", Teuchos::Array<double>(dim, 0.0), dim,
+           "Initial Velocity = Uniform: the fluid's velocity at t = 0 (m/s)");
   auto& tg = addSublist(scene, taylorGreen, "The Taylor-Green vortex (Initial Velocity or Pressure = Taylor-Green)");
   addNumber(tg, "Velocity Amplitude", 1.0, 1e-9, 1e9, "U (m/s)");
 }
@@ -56,6 +60,14 @@ void requireInitialFlowFits(const Teuchos::ParameterList& scene)
 template <int Dim>
 void setInitialFlow(ParticleSet<Dim>& particles, const Teuchos::ParameterList& scene)
 {
+  if (scene.get<std::string>("Initial Velocity") == uniform) {
+    const auto v = scene.get<Teuchos::Array<double>>("Uniform Velocity");
+    const ConstFieldView kind = std::as_const(particles).field(fields::kind);
+    const FieldView u = particles.field(fields::velocity);
+    for (int i = 0; i < particles.numOwned(); ++i)
+      if (kind(i) == static_cast<double>(ParticleKind::Fluid))
+        for (int a = 0; a < Dim; ++a) u(i, a) = v[a];
+  }
   const bool velocity = asks(scene, "Initial Velocity"), pressure = asks(scene, "Initial Pressure");
   if (!velocity && !pressure) return;
   const auto lower = scene.sublist("Block").get<Teuchos::Array<double>>("Lower Corner");

@@ -1,6 +1,7 @@
 #pragma once
 // The flow a scene starts with: the "Initial Velocity" of the Scene sublist
-// and the Taylor-Green choice of its "Initial Pressure".
+// (at rest, uniform, or Taylor-Green) and the Taylor-Green choice of its
+// "Initial Pressure".
 //
 // Taylor-Green vortex (Taylor & Green 1937) on the Block [x0, x0 + L] x
 // [y0, y0 + L] (a square in the first two axes; uniform along z in 3D), with
@@ -15,15 +16,16 @@
 
 namespace nami {
 
-/// Declares "Initial Velocity" and the "Taylor-Green" sublist in `scene`.
-void declareInitialFlowParameters(Teuchos::ParameterList& scene);
+/// Declares "Initial Velocity", "Uniform Velocity" and the "Taylor-Green" sublist in `scene`.
+void declareInitialFlowParameters(Teuchos::ParameterList& scene, int dim);
 
 /// Throws InputError when Initial Velocity or Initial Pressure is Taylor-Green
 /// but the scene is not a Block that is square in its first two axes.
 void requireInitialFlowFits(const Teuchos::ParameterList& sceneList);
 
-/// Sets the Taylor-Green velocity and/or pressure on the owned fluid
-/// particles, as the scene asks; leaves other choices to the caller.
+/// Sets the uniform or Taylor-Green velocity and/or the Taylor-Green pressure
+/// on the owned fluid particles, as the scene asks; leaves other choices to
+/// the caller.
 template <int Dim>
 void setInitialFlow(ParticleSet<Dim>& particles, const Teuchos::ParameterList& sceneList);
 

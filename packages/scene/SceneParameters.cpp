@@ -26,7 +26,7 @@ void declareSceneParameters(Teuchos::ParameterList& valid, int dim)
           "solitary wave's surface where there is one), 0, the scene's "
           "exact solution (Type = Drop only: rho0 A0^2 (R^2 - r^2) / Dimension), or the Taylor-Green vortex's "
           "(see Initial Velocity)");
-  declareInitialFlowParameters(scene);
+  declareInitialFlowParameters(scene, dim);
   auto& block = addSublist(scene, "Block", "A block of fluid particles (Type = Block)");
   addPoint(block, "Lower Corner", Teuchos::Array<double>(dim, 0.0), dim, "Lower corner of the block (m)");
   addPoint(block, "Upper Corner", Teuchos::Array<double>(dim, 1.0), dim, "Upper corner of the block (m)");

@@ -70,6 +70,10 @@ class Scheme {
   virtual SchemeScalars checkpointScalars() const { return {}; }
   /// Advances the particles from t^n to t^n + dt. Collective.
   virtual StepReport advance(double dt) = 0;
+  /// Owned particles (local indices) that have just turned from boundary
+  /// into fluid, handed over by an open boundary: the scheme sets whatever
+  /// state of its own they need from their fields as they are.
+  virtual void becameFluid(const std::vector<int>& owned) { (void)owned; }
   /// A bound on dt of the scheme's own (e.g. an acoustic CFL), beside
   /// Simulation's advective, viscous and force rules; the same on every rank.
   virtual double timeStepLimit() const { return std::numeric_limits<double>::infinity(); }

@@ -11,6 +11,24 @@
 
 namespace nami {
 
+namespace {
+struct OpenBoundaryKind {
+  const char* name;
+  const char* doc;
+  int side;
+};
+const OpenBoundaryKind openBoundaryKinds[] = {
+    {"Inflow",
+     "An open boundary where water comes in with a prescribed surface elevation eta(t) and velocity u(t) "
+     "(Series File), through a buffer of boundary particles behind the plane that carries that motion; buffer "
+     "particles crossing the plane become fluid, new ones fill the buffer as the level needs (doc/theory.md)",
+     1},
+    {"Open Outlet",
+     "An open boundary like Inflow at the channel's far end: fluid crossing the plane joins the buffer, which "
+     "moves with the prescribed velocity and holds the prescribed level, and is discarded behind it",
+     -1}};
+}  // namespace
+
 void declareBoundaryParameters(Teuchos::ParameterList& valid, int dim)
 {
   auto& boundaries =
@@ -54,6 +72,24 @@ void declareBoundaryParameters(Teuchos::ParameterList& valid, int dim)
   addString(wall, "Table File", "",
             "Table: rows 't X' (s, m; whitespace or commas, '#' comments), times increasing; X is taken from the "
             "first row's, the wall rests before the first and after the last; natural cubic spline between");
+  for (const auto& [name, doc, side] : openBoundaryKinds) {
+    auto& open = addSublist(boundaries, name, doc);
+    addBool(open, "Enabled", false, "Whether the run has this open boundary");
+    addInteger(open, "Axis", 0, 0, dim - 2, "The horizontal axis normal to the plane");
+    addNumber(open, "Position", 0.0, -1e9, 1e9, "The plane's coordinate on Axis (m)");
+    addInteger(open, "Side", side, -1, 1,
+               "+1: the fluid lies above Position and the buffer below it; -1: the opposite");
+    addInteger(open, "Buffer Layers", 0, 0, 100,
+               "The buffer's thickness in particle spacings; 0: as many as the kernel support needs");
+    addNumber(open, "Bed Elevation", 0.0, -1e9, 1e9, "z_b, the bed under the buffer (m); the bed must be flat there");
+    addNumber(open, "Still Water Level", 0.1, -1e9, 1e9, "z_0, the still-water level (m); d = z_0 - z_b");
+    addString(open, "Series File", "",
+              "Rows 't eta' or 't eta u' (s, m, m/s; whitespace or commas, '#' comments), times increasing: the "
+              "surface elevation above Still Water Level and the depth-uniform velocity along +Axis; without u, u "
+              "= eta sqrt(g / (d + eta)); natural cubic splines, held at the end values outside the table");
+    addPoint(open, "Lateral Range", Teuchos::Array<double>(2, 0.0), 2,
+             "3D: the buffer's extent along the other horizontal axis (m); ignored in 2D");
+  }
 }
 
 std::optional<SpongeZone> spongeFromParameters(const Teuchos::ParameterList& input)
@@ -141,6 +177,99 @@ std::optional<MovingWallSettings<Dim>> movingWallFromParameters(const Teuchos::P
   return s;
 }
 
+template <int Dim>
+std::vector<OpenBoundarySettings<Dim>> openBoundariesFromParameters(const Teuchos::ParameterList& input,
+                                                                    const DomainSettings<Dim>& domain, double spacing,
+                                                                    double support, double referenceDensity)
+{
+  std::vector<OpenBoundarySettings<Dim>> result;
+  const auto g = input.sublist("Physics").get<Teuchos::Array<double>>("Gravity");
+  double g2 = 0.0;
+  for (int a = 0; a < Dim; ++a) g2 += g[a] * g[a];
+  for (const auto& kind : openBoundaryKinds) {
+    const auto& list = input.sublist("Boundaries").sublist(kind.name);
+    if (!list.get<bool>("Enabled")) continue;
+    const std::string path = std::string("Nami/Boundaries/") + kind.name;
+    OpenBoundarySettings<Dim> s;
+    s.path = path;
+    s.label = static_cast<int>(result.size()) + 1;
+    s.axis = list.get<int>("Axis");
+    s.position = list.get<double>("Position");
+    s.side = list.get<int>("Side");
+    s.bed = list.get<double>("Bed Elevation");
+    s.level = list.get<double>("Still Water Level");
+    s.spacing = spacing;
+    s.referenceDensity = referenceDensity;
+    s.gravity = std::sqrt(g2);
+    if (s.side == 0) throw InputError("parameter '" + path + "/Side' = 0 is not accepted; accepted: 1, -1");
+    if (!(g2 > 0.0))
+      throw InputError("parameter '" + path +
+                       "/Enabled' = true needs gravity; 'Nami/Physics/Gravity' is zero; "
+                       "accepted: a nonzero Gravity");
+    const int needed = static_cast<int>(std::ceil(support / spacing - 1e-9));
+    const int layers = list.get<int>("Buffer Layers");
+    if (layers != 0 && layers < needed)
+      throw InputError("parameter '" + path + "/Buffer Layers' = " + std::to_string(layers) +
+                       " is thinner than the kernel support (" + numberText(support) +
+                       " m = " + std::to_string(needed) + " layers); accepted: 0 (as many as it needs) or at least " +
+                       std::to_string(needed));
+    s.layers = layers == 0 ? needed : layers;
+    if (!(s.level > s.bed))
+      throw InputError("parameters '" + path + "/Still Water Level' = " + numberText(s.level) +
+                       " and 'Bed Elevation' = " + numberText(s.bed) + "; accepted: a level above the bed");
+    const double lo = domain.lower[s.axis], hi = domain.upper[s.axis];
+    const double back = s.position - s.side * (s.thickness() + spacing);
+    if (!(std::min(back, s.position) > lo && std::max(back, s.position) < hi))
+      throw InputError("parameter '" + path + "/Position' = " + numberText(s.position) +
+                       ": the plane and its buffer (" + numberText(std::min(back, s.position)) + " to " +
+                       numberText(std::max(back, s.position)) + " on axis " + std::to_string(s.axis) +
+                       ") must lie inside the Domain ('Nami/Domain': " + numberText(lo) + " to " + numberText(hi) +
+                       "); accepted: a position that leaves room for " + std::to_string(s.layers) +
+                       " + 1 layers on the buffer's side");
+    if (Dim == 3) {
+      const auto range = list.get<Teuchos::Array<double>>("Lateral Range");
+      s.lateralLower = range[0];
+      s.lateralUpper = range[1];
+      const int lateral = 1 - s.axis;
+      if (!(s.lateralUpper - s.lateralLower >= spacing) || s.lateralLower < domain.lower[lateral] ||
+          s.lateralUpper > domain.upper[lateral])
+        throw InputError("parameter '" + path + "/Lateral Range' = {" + numberText(s.lateralLower) + ", " +
+                         numberText(s.lateralUpper) +
+                         "}; accepted: at least one spacing wide, inside the Domain on "
+                         "axis " +
+                         std::to_string(lateral) + " (" + numberText(domain.lower[lateral]) + " to " +
+                         numberText(domain.upper[lateral]) + ")");
+    }
+    const std::string file = list.get<std::string>("Series File");
+    if (file.empty())
+      throw InputError("parameter '" + path + "/Series File' is empty; accepted: a file of rows 't eta' or 't eta u'");
+    try {
+      s.series = std::make_shared<InflowSeries>(InflowSeries::fromFile(file, s.depth(), s.gravity));
+    } catch (const std::runtime_error& e) {
+      throw InputError("parameter '" + path + "/Series File': " + e.what() +
+                       "; accepted: rows 't eta' or 't eta u' (s, m, m/s) with increasing times, at least two, "
+                       "d + eta > 0");
+    }
+    const double top = s.level + s.series->elevationRange().second + spacing;
+    const int vertical = Dim - 1;
+    if (s.bed - spacing < domain.lower[vertical] || top > domain.upper[vertical])
+      throw InputError("parameters '" + path + "/Bed Elevation' and 'Series File': the buffer's water (" +
+                       numberText(s.bed) + " to " + numberText(top - spacing) +
+                       ") must lie inside the Domain "
+                       "('Nami/Domain': " +
+                       numberText(domain.lower[vertical]) + " to " + numberText(domain.upper[vertical]) +
+                       " vertically) with a spacing to spare");
+    result.push_back(std::move(s));
+  }
+  return result;
+}
+
+template std::vector<OpenBoundarySettings<2>> openBoundariesFromParameters<2>(const Teuchos::ParameterList&,
+                                                                              const DomainSettings<2>&, double, double,
+                                                                              double);
+template std::vector<OpenBoundarySettings<3>> openBoundariesFromParameters<3>(const Teuchos::ParameterList&,
+                                                                              const DomainSettings<3>&, double, double,
+                                                                              double);
 template std::optional<MovingWallSettings<2>> movingWallFromParameters<2>(const Teuchos::ParameterList&);
 template std::optional<MovingWallSettings<3>> movingWallFromParameters<3>(const Teuchos::ParameterList&);
 template std::optional<OutflowPlane> outflowFromParameters<2>(const Teuchos::ParameterList&, const DomainSettings<2>&);

@@ -55,6 +55,8 @@ Preflight<Dim> preflight(const Teuchos::Comm<int>& comm, const Teuchos::Paramete
   p.sponge = spongeFromParameters(input);
   p.movingWall = movingWallFromParameters<Dim>(input);
   const auto& sceneList = input.sublist("Scene");
+  p.openBoundaries = openBoundariesFromParameters<Dim>(input, p.domain, particleSpacing(sceneList), kernel.support(),
+                                                       referenceDensity(sceneList));
   const auto periodicAxes = input.sublist("Domain").get<std::string>("Periodic Axes");
   requirePeriodicAxesFit(p.domain, periodicAxes);
   requireSceneFitsPeriodicAxes(p.domain, sceneList, periodicAxes);

@@ -8,7 +8,10 @@
 
 #include <Teuchos_ParameterList.hpp>
 
+#include <vector>
+
 #include "boundaries/MovingWall.hpp"
+#include "boundaries/OpenBoundary.hpp"
 #include "core/Kernel.hpp"
 #include "neighbors/ParticleDomain.hpp"
 #include "operators/SpongeLayer.hpp"
@@ -21,7 +24,8 @@ template <int Dim>
 struct Preflight {
   DomainSettings<Dim> domain;  ///< with the outflow plane of Boundaries/Outflow
   std::optional<SpongeZone> sponge;
-  std::optional<MovingWallSettings<Dim>> movingWall;  ///< Boundaries/Moving Wall, its table read
+  std::optional<MovingWallSettings<Dim>> movingWall;      ///< Boundaries/Moving Wall, its table read
+  std::vector<OpenBoundarySettings<Dim>> openBoundaries;  ///< Boundaries/Inflow and Open Outlet, their series read
   SceneLayout<Dim> scene;
   /// A Block filling a box periodic on every axis: no free surface, no wall.
   bool closedBox = false;

@@ -109,7 +109,17 @@ Simulation<Dim>::Simulation(const Teuchos::RCP<const Teuchos::Comm<int>>& comm, 
   }
   if (checked.movingWall) setUpMovingWall(*checked.movingWall, settings);
   domain_ = std::make_unique<ParticleDomain<Dim>>(*particles_, settings);
+  if (restarted_ && particles_->hasField(fields::openBoundary)) {
+    // Particles an open boundary discarded behind its buffer just before the
+    // checkpoint; the run that wrote it dropped them in the rebuild after it.
+    const ConstFieldView buffer = std::as_const(*particles_).field(fields::openBoundary);
+    std::vector<GlobalId> discard;
+    for (int i = 0; i < particles_->numOwned(); ++i)
+      if (buffer(i) < 0.0) discard.push_back(particles_->id(i));
+    domain_->discardAtNextRebuild(discard);
+  }
   domain_->rebuild();
+  if (!checked.openBoundaries.empty()) setUpOpenBoundaries(checked.openBoundaries, state.scalars);
 
   if (schemeName(schemeList) != "None") {
     const Point<Dim> gravity = gravityOf<Dim>(input_);
@@ -146,6 +156,7 @@ Simulation<Dim>::Simulation(const Teuchos::RCP<const Teuchos::Comm<int>>& comm, 
       setInitialFlow(*particles_, sceneList);
       if (solitaryWave_) setSolitaryWaveVelocity<Dim>(*particles_, *solitaryWave_, g, latticeEnd_);
       if (movingWall_) movingWall_->setKinematics(*particles_, time_);
+      for (const auto& b : openBoundaries_) b->setKinematics(*particles_, time_);
       domain_->updateGhosts({fields::velocity, fields::pressure});
       // Without gravity the flow's own initial speed is the reference (e.g. Taylor-Green's U).
       if (referenceVelocity_ == 0.0) referenceVelocity_ = maxFluidSpeed();
@@ -261,6 +272,9 @@ void Simulation<Dim>::writeCheckpoint()
   state.scalars["reference velocity"] = referenceVelocity_;
   state.scalars["next snapshot"] = nextSnapshot_;
   for (const auto& [key, value] : scheme_->checkpointScalars()) state.scalars[schemeScalarPrefix + key] = value;
+  for (const auto& b : openBoundaries_)
+    for (const auto& [key, value] : b->checkpointScalars()) state.scalars[b->settings().path + ": " + key] = value;
+  if (!openBoundaries_.empty()) state.scalars["next particle id"] = static_cast<double>(nextParticleId_);
   state.provenance = restartProvenance(input_, kernel_);
   nami::writeCheckpoint(outputDirectory_ + "/" + checkpointFile, *particles_, state);
   // A restart begins with a fresh neighbour list; so does the run itself, so
@@ -291,7 +305,6 @@ void Simulation<Dim>::timeLoop(std::ostream& log)
                                 ? stability.get<double>("Maximum Speed Ratio") * control.referenceVelocity
                                 : std::numeric_limits<double>::infinity();
   const BlowUpBounds bounds{speedBound, stability.get<double>("Maximum Density Ratio") * rho0};
-  const double particles = static_cast<double>(particles_->numGlobal());
 
   if (!restarted_) {
     probes_->sample(*particles_, *domain_, kernel_, time_);
@@ -336,6 +349,8 @@ void Simulation<Dim>::timeLoop(std::ostream& log)
     // acceleration of the step's middle; it is moved to its end-time position
     // after the step (doc/theory.md section 14).
     if (movingWall_) movingWall_->setStepKinematics(*particles_, time_, time_ + dt);
+    for (const auto& b : openBoundaries_) b->setStepKinematics(*particles_, time_, time_ + dt);
+    const double particles = static_cast<double>(particles_->numGlobal());
     const StepReport report = scheme_->advance(dt);
     if (movingWall_) movingWall_->moveTo(*particles_, time_ + dt);
     if (sponge_) applySponge(*particles_, *sponge_, dt);
@@ -343,6 +358,10 @@ void Simulation<Dim>::timeLoop(std::ostream& log)
     ++step_;
     totals_.steps++;
     totals_.particleSteps += particles;
+    if (!openBoundaries_.empty()) {
+      Teuchos::TimeMonitor tm(*Teuchos::TimeMonitor::getNewTimer("Nami: open boundaries"));
+      updateOpenBoundaries(time_);
+    }
     totals_.solverIterations += report.iterations;
     totals_.maxSolverIterations = std::max(totals_.maxSolverIterations, report.iterations);
     if (report.residual > 0.0) totals_.iterativeSolver = true;
@@ -395,6 +414,7 @@ void Simulation<Dim>::timeLoop(std::ostream& log)
           << " s";
       if (report.residual > 0.0) log << "  solver " << report.iterations << " its";
       if (domain_->settings().outflow) log << "  outflow deleted " << deletedSoFar << " so far";
+      if (!openBoundaries_.empty()) log << "  particles " << particles_->numGlobal();
       log << std::endl;
     }
   }
@@ -434,6 +454,63 @@ void Simulation<Dim>::setUpMovingWall(const MovingWallSettings<Dim>& wall, const
                        numberText(domain.upper[a]) +
                        "), where they would be removed; accepted: a Domain holding "
                        "the wall over its whole motion");
+}
+
+template <int Dim>
+void Simulation<Dim>::setUpOpenBoundaries(const std::vector<OpenBoundarySettings<Dim>>& settings,
+                                          const std::map<std::string, double>& scalars)
+{
+  for (const auto& s : settings) openBoundaries_.push_back(std::make_unique<OpenBoundary<Dim>>(s));
+  if (restarted_) {
+    if (!particles_->hasField(fields::openBoundary) || !particles_->hasField(fields::openBoundaryRest) ||
+        !scalars.count("next particle id"))
+      throw InputError("parameter '" + settings.front().path +
+                       "/Enabled' = true, but the checkpoint was written by a run without open boundaries; "
+                       "accepted: the deck of the run that wrote it");
+    nextParticleId_ = static_cast<GlobalId>(scalars.at("next particle id"));
+    for (const auto& b : openBoundaries_) {
+      std::map<std::string, double> mine;
+      const std::string prefix = b->settings().path + ": ";
+      for (const auto& [key, value] : scalars)
+        if (key.rfind(prefix, 0) == 0) mine[key.substr(prefix.size())] = value;
+      try {
+        b->restore(mine);
+      } catch (const std::out_of_range&) {
+        throw InputError("parameter '" + b->settings().path +
+                         "/Enabled' = true, but the checkpoint holds no state of this open boundary; accepted: "
+                         "the deck of the run that wrote it");
+      }
+    }
+    return;
+  }
+  OpenBoundary<Dim>::addFields(*particles_);
+  GlobalId largest = -1, mine = -1;
+  for (int i = 0; i < particles_->numOwned(); ++i) mine = std::max(mine, particles_->id(i));
+  Teuchos::reduceAll(*particles_->comm(), Teuchos::REDUCE_MAX, mine, Teuchos::outArg(largest));
+  nextParticleId_ = largest + 1;
+  const int rank = particles_->comm()->getRank();
+  const auto owns = [&](const Point<Dim>& p) { return domain_->ownerOf(p) == rank; };
+  std::vector<OpenBoundaryChanges<Dim>> changes;
+  for (const auto& b : openBoundaries_) changes.push_back(b->start(*particles_, time_, nextParticleId_, owns));
+  applyOpenBoundaryChanges(changes, time_);
+}
+
+template <int Dim>
+void Simulation<Dim>::updateOpenBoundaries(double t)
+{
+  const int rank = particles_->comm()->getRank();
+  const auto owns = [&](const Point<Dim>& p) { return domain_->ownerOf(p) == rank; };
+  std::vector<OpenBoundaryChanges<Dim>> changes;
+  for (const auto& b : openBoundaries_) changes.push_back(b->update(*particles_, t, nextParticleId_, owns));
+  applyOpenBoundaryChanges(changes, t);
+}
+
+template <int Dim>
+void Simulation<Dim>::applyOpenBoundaryChanges(std::vector<OpenBoundaryChanges<Dim>>& changes, double t)
+{
+  for (auto& c : changes)
+    if (scheme_ && !c.becameFluid.empty()) scheme_->becameFluid(c.becameFluid);
+  nami::applyOpenBoundaryChanges(*particles_, *domain_, openBoundaries_, changes, t);
 }
 
 template <int Dim>
@@ -526,6 +603,16 @@ RunSummary Simulation<Dim>::summarize(const std::string& status, const std::stri
     s.set("moving wall particles", static_cast<long>(movingWallParticles_));
     s.set("moving wall displacement", movingWall_->settings().motion->displacement(time_));
   }
+  for (const auto& b : openBoundaries_) {
+    const std::string name = b->settings().path.substr(b->settings().path.rfind('/') + 1);
+    const OpenBoundaryCounters& c = b->counters();
+    s.set(name + ": particles created", static_cast<long>(c.created));
+    s.set(name + ": handed to the fluid", static_cast<long>(c.handedToFluid));
+    s.set(name + ": taken from the fluid", static_cast<long>(c.takenFromFluid));
+    s.set(name + ": discarded", static_cast<long>(c.discarded));
+    s.set(name + ": scene fluid replaced", static_cast<long>(c.sceneFluid));
+    s.set(name + ": buffer particles", static_cast<long>(b->bufferParticles(*particles_)));
+  }
   for (const auto& [key, value] : probes_->runUpMaxima()) s.set(key, value);
   s.set("mean solver iterations", static_cast<double>(totals_.solverIterations) / static_cast<double>(steps));
   s.set("max solver iterations", static_cast<long>(totals_.maxSolverIterations));
@@ -569,6 +656,12 @@ void Simulation<Dim>::reportSummary(const RunSummary& summary, std::ostream* log
       if (domain_->grid().periodicBox().any())
         out << ", wrapped across a periodic face " << domain_->counters().wrapped;
       out << "\n";
+      for (const auto& b : openBoundaries_) {
+        const OpenBoundaryCounters& c = b->counters();
+        out << "  " << b->settings().path.substr(b->settings().path.rfind('/') + 1) << ": " << c.created
+            << " buffer particles created, " << c.handedToFluid << " handed to the fluid, " << c.takenFromFluid
+            << " taken from it, " << c.discarded << " discarded\n";
+      }
       if (totals_.iterativeSolver)
         out << "  pressure solver iterations: mean " << get("mean solver iterations") << ", max "
             << totals_.maxSolverIterations << "\n";

@@ -7,6 +7,7 @@
 //   sim.run(std::cout);
 #include <iosfwd>
 #include <limits>
+#include <map>
 #include <memory>
 #include <optional>
 #include <string>
@@ -16,6 +17,7 @@
 #include <Teuchos_RCP.hpp>
 
 #include "boundaries/MovingWall.hpp"
+#include "boundaries/OpenBoundary.hpp"
 #include "core/Kernel.hpp"
 #include "core/ParticleSet.hpp"
 #include "neighbors/ParticleDomain.hpp"
@@ -76,6 +78,14 @@ class Simulation {
   /// Marks the moving wall's particles (or finds them in the checkpoint) and
   /// checks that they stay inside the domain; throws InputError otherwise.
   void setUpMovingWall(const MovingWallSettings<Dim>& wall, const DomainSettings<Dim>& domain);
+  /// Builds the open boundaries; a fresh run fills their buffers, a restart
+  /// takes their state from the checkpoint's scalars. Collective.
+  void setUpOpenBoundaries(const std::vector<OpenBoundarySettings<Dim>>& settings,
+                           const std::map<std::string, double>& scalars);
+  /// After a step that ended at t: each open boundary's update, then the
+  /// particles it asks for appended and the domain rebuilt. Collective.
+  void updateOpenBoundaries(double t);
+  void applyOpenBoundaryChanges(std::vector<OpenBoundaryChanges<Dim>>& changes, double t);
   void reportParticleBlock(std::ostream& log);
   void timeLoop(std::ostream& log);
   void writeCheckpoint();
@@ -113,6 +123,8 @@ class Simulation {
   std::optional<SpongeZone> sponge_;             ///< Boundaries/Sponge, applied after each step
   std::unique_ptr<MovingWall<Dim>> movingWall_;  ///< Boundaries/Moving Wall, moved around each step
   GlobalId movingWallParticles_ = 0;
+  std::vector<std::unique_ptr<OpenBoundary<Dim>>> openBoundaries_;  ///< Boundaries/Inflow and Open Outlet
+  GlobalId nextParticleId_ = 0;  ///< the ID the next particle an open boundary creates gets
   GlobalId deletedInLastStep_ = 0;
   std::vector<std::string> guardNotes_;  ///< the guard's changes and warnings, logged at the start
 };

@@ -240,6 +240,19 @@ StepReport WcsphScheme<Dim>::advance(double dt)
 }
 
 template <int Dim>
+void WcsphScheme<Dim>::becameFluid(const std::vector<int>& owned)
+{
+  const ConstFieldView u = std::as_const(particles_).field(fields::velocity);
+  const ConstFieldView rho = std::as_const(particles_).field(fields::density);
+  const FieldView uPrev = particles_.field(previousVelocity);
+  const FieldView rhoPrev = particles_.field(previousDensity);
+  for (int i : owned) {
+    for (int d = 0; d < Dim; ++d) uPrev(i, d) = u(i, d);
+    rhoPrev(i) = rho(i);
+  }
+}
+
+template <int Dim>
 GlobalId WcsphScheme<Dim>::excludedTotal() const
 {
   GlobalId all = 0;

@@ -58,6 +58,8 @@ class WcsphScheme : public Scheme<Dim> {
   /// The step count (for the Euler steps) and the last step's largest acceleration and speed (for dt).
   SchemeScalars checkpointScalars() const override;
   StepReport advance(double dt) override;
+  /// Their Verlet history: the previous velocity and density are the present ones.
+  void becameFluid(const std::vector<int>& owned) override;
   /// Collective: CFL min(sqrt(h / |a|_max), h / (c0 + |u|_max)) from the last step.
   double timeStepLimit() const override;
   std::size_t bytes() const override { return acceleration_.capacity() * sizeof(double); }

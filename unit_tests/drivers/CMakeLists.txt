@@ -201,6 +201,21 @@ nami_add_parallel_input_error_test(moving_wall_empty_region ${decks}/moving_wall
 nami_add_parallel_input_error_test(moving_wall_leaves_domain ${decks}/moving_wall_leaves_domain.xml
   "'Nami/Boundaries/Moving Wall/Motion'" "on axis 0, beyond the Domain" "accepted: a Domain holding the wall")
 
+# Open boundaries that cannot work: a series file missing or malformed, a
+# buffer thinner than the kernel support, a buffer reaching out of the domain.
+foreach(deck inflow_series_malformed inflow_thin_buffer open_outlet_outside_domain)
+  configure_file(${decks}/${deck}.xml.in ${configured}/${deck}.xml @ONLY)
+endforeach()
+nami_add_parallel_input_error_test(inflow_missing_series ${decks}/inflow_missing_series.xml
+  "'Nami/Boundaries/Inflow/Series File'" "cannot open 'no_such_series.txt'" "accepted: rows 't eta' or 't eta u'")
+nami_add_parallel_input_error_test(inflow_series_malformed ${configured}/inflow_series_malformed.xml
+  "'Nami/Boundaries/Inflow/Series File'" "inflow_series_malformed.txt' line 3: 2 number\\(s\\)"
+  "as many on every row as on the first")
+nami_add_parallel_input_error_test(inflow_thin_buffer ${configured}/inflow_thin_buffer.xml
+  "'Nami/Boundaries/Inflow/Buffer Layers' = 1 is thinner than the kernel support" "accepted: 0")
+nami_add_parallel_input_error_test(open_outlet_outside_domain ${configured}/open_outlet_outside_domain.xml
+  "'Nami/Boundaries/Open Outlet/Position' = 1.19: the plane and its buffer" "must lie inside the Domain")
+
 # The 2D lake at rest on the benchmark-4 beach, briefly, at 1 and 2 ranks.
 add_test(NAME driver_lake_at_rest_2d_ranks
   COMMAND ${NAMI_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/lake_at_rest_ranks.py $<TARGET_FILE:nami>

@@ -125,6 +125,34 @@ add_test(NAME acceptance_piston_restart_continues
           ${runs}/piston_restart ${MPIEXEC_EXECUTABLE} ${NAMI_MPIEXEC_FLAGS} -- ${piston})
 set_tests_properties(acceptance_piston_restart_continues PROPERTIES PROCESSORS 3 LABELS acceptance TIMEOUT 900)
 
+# The open boundaries (Boundaries/Inflow and Open Outlet) on a steady current
+# at d/dx = 10: 20 s of EISPH hold the depth (check_inflow_channel.py); EISPH
+# and WCSPH to the bit at 1-3 ranks and EISPH across a restart over 1200
+# steps, in which 6 columns enter and leave (creation, hand-over, deferred
+# discards).
+set(inflow_channel --set "Scene/Particle Spacing=0.01"
+    "--set=Boundaries/Inflow/Series File=${inputs}/tsunami/inflow_channel_current.txt"
+    "--set=Boundaries/Open Outlet/Series File=${inputs}/tsunami/inflow_channel_current.txt")
+nami_scheme_run(inflow_channel_eisph tsunami/inflow_channel_2d.xml EISPH ${inflow_channel}
+                --set "Output/Snapshot Interval=0")
+add_test(NAME acceptance_inflow_channel_eisph
+  COMMAND ${NAMI_SYSTEM_PYTHON} ${here}/check_inflow_channel.py ${runs}/inflow_channel_eisph 0.1 0.1 2.0 0.01)
+set_tests_properties(acceptance_inflow_channel_eisph PROPERTIES FIXTURES_REQUIRED inflow_channel_eisph
+                     LABELS acceptance)
+foreach(scheme EISPH WCSPH)
+  string(TOLOWER ${scheme} s)
+  add_test(NAME acceptance_inflow_channel_${s}_rank_independence
+    COMMAND ${here}/rank_independence.sh $<TARGET_FILE:nami> ${inputs}/tsunami/inflow_channel_2d.xml
+            ${runs}/inflow_channel_${s}_ranks ${scheme} ${MPIEXEC_EXECUTABLE} ${NAMI_MPIEXEC_FLAGS} -- ${inflow_channel})
+  set_tests_properties(acceptance_inflow_channel_${s}_rank_independence PROPERTIES PROCESSORS 3
+                       LABELS acceptance TIMEOUT 900)
+endforeach()
+add_test(NAME acceptance_inflow_channel_restart_continues
+  COMMAND ${here}/restart_continues.sh $<TARGET_FILE:nami> ${inputs}/tsunami/inflow_channel_2d.xml
+          ${runs}/inflow_channel_restart ${MPIEXEC_EXECUTABLE} ${NAMI_MPIEXEC_FLAGS} -- ${inflow_channel})
+set_tests_properties(acceptance_inflow_channel_restart_continues PROPERTIES PROCESSORS 3 LABELS acceptance
+                     TIMEOUT 900)
+
 add_test(NAME acceptance_isph_rank_agreement
   COMMAND ${here}/isph_rank_agreement.sh $<TARGET_FILE:nami> ${inputs}/dam_break_2d.xml ${runs}/isph_ranks
           ${MPIEXEC_EXECUTABLE} ${NAMI_MPIEXEC_FLAGS})
