@@ -1,7 +1,8 @@
 // The raster readers return the values of the file, node by node, in the
 // window asked for: ESRI ASCII (header keys in any order and case, corner or
 // centre registration, NODATA), XYZ text (rows shuffled, a header line), and
-// GDAL (the same .asc through GDAL's own driver) agree with the function the
+// GDAL (the same .asc through GDAL's own driver, and a GeoTIFF of the grid
+// written with GDAL's API, north-up and south-up) agree with the function the
 // test wrote, and bilinear interpolation reproduces it exactly between nodes
 // (it is bilinear). Each rank reads its own window. Malformed files are
 // refused with the line named.
@@ -16,6 +17,10 @@
 
 #include "terrain/RasterError.hpp"
 #include "terrain/RasterFile.hpp"
+
+#ifdef NAMI_TEST_WRITES_GEOTIFF
+#include <gdal.h>
+#endif
 
 namespace {
 using namespace nami;
@@ -108,6 +113,31 @@ void checkGrid(const RasterFile& file, Teuchos::FancyOStream& out, bool& success
   TEST_COMPARE(worst, <, tolerance);
 }
 
+#ifdef NAMI_TEST_WRITES_GEOTIFF
+// The grid as a Float64 GeoTIFF: north-up (the usual negative y pixel size)
+// or south-up (positive, rows south first), corner registration.
+std::string writeGeoTiff(const std::string& name, bool northUp)
+{
+  const std::string path = writeFile(name, "");
+  GDALAllRegister();
+  GDALDriverH driver = GDALGetDriverByName("GTiff");
+  GDALDatasetH ds = GDALCreate(driver, path.c_str(), columns, rows, 1, GDT_Float64, nullptr);
+  const double west = gx0 - 0.5 * cell, north = gy0 + (rows - 0.5) * cell, south = gy0 - 0.5 * cell;
+  double transform[6] = {west, cell, 0.0, northUp ? north : south, 0.0, northUp ? -cell : cell};
+  GDALSetGeoTransform(ds, transform);
+  std::vector<double> values(columns * rows);
+  for (int line = 0; line < rows; ++line) {
+    const int j = northUp ? rows - 1 - line : line;  // the grid row of this file line
+    for (int i = 0; i < columns; ++i) values[line * columns + i] = f(gx0 + i * cell, gy0 + j * cell);
+  }
+  const CPLErr written = GDALRasterIO(GDALGetRasterBand(ds, 1), GF_Write, 0, 0, columns, rows, values.data(), columns,
+                                      rows, GDT_Float64, 0, 0);
+  GDALClose(ds);
+  if (written != CE_None) throw std::runtime_error("could not write " + path);
+  return path;
+}
+#endif
+
 template <class Action>
 std::string errorOf(Action action)
 {
@@ -159,6 +189,13 @@ TEUCHOS_UNIT_TEST(RasterReaders, GdalReadsTheSameGrid)
   }
   // GDAL's own ESRI ASCII driver (AAIGrid): rows north first, flipped by the reader.
   checkGrid(RasterFile(writeFile("gdal.asc", esriText(true)), rasterFormatFor("x.asc", "GDAL")), out, success, 5e-6);
+#ifdef NAMI_TEST_WRITES_GEOTIFF
+  // GeoTIFF, the format GDAL is there for: Float64, so to rounding.
+  out << "GeoTIFF, north-up:\n";
+  checkGrid(RasterFile(writeGeoTiff("north_up.tif", true), rasterFormatFor("north_up.tif", "Auto")), out, success);
+  out << "GeoTIFF, south-up:\n";
+  checkGrid(RasterFile(writeGeoTiff("south_up.tif", false), RasterFormat::Gdal), out, success);
+#endif
   const RasterFile file(writeFile("gdal_nodata.asc", esriText(true, 3, 2)), RasterFormat::Gdal);
   TEST_ASSERT(std::isnan(file.read({0, 0, columns, rows}).at(3, 2)));
   TEST_ASSERT(errorOf([] { RasterFile("no_such_raster.tif", RasterFormat::Gdal); }).find("GDAL cannot open") !=

@@ -14,3 +14,11 @@ def crest(t, eta, expected):
         return t[k], eta[k]
     s = -b / (2.0 * a)
     return t[k] + s, c - b * b / (4.0 * a)
+
+
+def still_level(t, eta, front, window=0.3):
+    """A gauge's mean reading over the `window` seconds before `front`, the
+    time the wave reaches it: the still-water level the wave is measured from
+    (the free surface settles as a run starts, so a level read elsewhere or
+    earlier would count the settling as wave height)."""
+    return eta[(t >= front - window) & (t <= front)].mean()

@@ -34,7 +34,7 @@ import math
 
 from suite import Run
 from suite.readers import series
-from suite.waves import crest
+from suite.waves import crest, still_level
 
 TITLE = "Piston wave maker: a solitary wave after 10 d (2D)"
 DECK = "../../../inputs/tsunami/piston_flume_2d.xml"
@@ -60,17 +60,16 @@ def crest_time(x):
     return CREST_TIME + (x - STROKE / 2) / C
 
 
-def still_level(t, eta, x):
-    """The gauge's mean reading over the 0.3 s before the analytic wave reaches 1 % of H at x."""
-    front = crest_time(x) - math.acosh(10.0) / (K * C)  # sech^2 = 0.01
-    return eta[(t >= front - 0.3) & (t <= front)].mean()
+def front_time(x):
+    """When the analytic wave reaches 1 % of H at x (sech^2 = 0.01)."""
+    return crest_time(x) - math.acosh(10.0) / (K * C)
 
 
 def metrics(run, out_dir):
     names, d = series(out_dir, "tsunami_gauges")
     t = d[:, 0]
     raw = {g: d[:, names.index(f"{g} eta[m]")] for g in GAUGES}
-    found = {g: crest(t, raw[g] - still_level(t, raw[g], x), crest_time(x)) for g, x in GAUGES.items()}
+    found = {g: crest(t, raw[g] - still_level(t, raw[g], front_time(x)), crest_time(x)) for g, x in GAUGES.items()}
     return {
         "height_error": abs(found["G2"][1] / H - 1.0),
         "speed_error": abs((GAUGES["G3"] - GAUGES["G1"]) / (found["G3"][0] - found["G1"][0]) / C - 1.0),
@@ -106,7 +105,7 @@ def figures(rows, fig_dir):
             names, d = series(r["out_dir"], "tsunami_gauges")
             t = d[:, 0]
             eta = d[:, names.index(f"{g} eta[m]")]
-            eta = eta - still_level(t, eta, x)
+            eta = eta - still_level(t, eta, front_time(x))
             ax.plot(t, eta, lw=0.9, label=f"{r['scheme']} d/dx {D / r['spacing']:.0f}")
         ax.set_ylabel(f"{g} eta (m)")
         ax.set_title(f"{g}: {(x - STROKE / 2) / D:.0f} d from the paddle's crest position", fontsize=9)
