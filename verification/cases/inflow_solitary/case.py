@@ -28,7 +28,7 @@ import math
 
 from suite import Run
 from suite.readers import series
-from suite.waves import crest, still_level
+from suite.waves import crest, plot_gauge_waves, still_level
 
 TITLE = "Inflow boundary: a solitary wave from eta(t) after 10 d (2D)"
 DECK = "../../../inputs/tsunami/inflow_solitary_2d.xml"
@@ -84,28 +84,13 @@ BOUNDS = {"height_error": 0.05, "speed_error": 0.05}
 def figures(rows, fig_dir):
     import os
 
-    import matplotlib
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
     import numpy as np
     done = [r for r in rows if r["status"] == "completed"]
     if not done:
         return []
-    fig, axes = plt.subplots(3, 1, figsize=(8, 7), sharex=True)
     gamma = math.sqrt(3.0 * H / (4.0 * D))
-    for ax, (g, x) in zip(axes, GAUGES.items()):
-        tt = np.linspace(0.0, 2.8, 1000)
-        ax.plot(tt, H / np.cosh(gamma / D * C * (tt - crest_time(x))) ** 2, color="0.4", lw=1.5, label="analytic")
-        for r in sorted(done, key=lambda r: (r["scheme"], -r["spacing"])):
-            t, waves = gauge_waves(r["out_dir"])
-            ax.plot(t, waves[g], lw=0.9, label=f"{r['scheme']} d/dx {D / r['spacing']:.0f}")
-        ax.set_ylabel(f"{g} eta (m)")
-        ax.set_title(f"{g}: {x / D:.0f} d from the inflow plane", fontsize=9)
-        ax.grid(alpha=0.3)
-    axes[0].legend(fontsize=7, ncol=3)
-    axes[-1].set_xlabel("t (s)")
-    fig.tight_layout()
-    fig.savefig(os.path.join(fig_dir, "inflow_solitary_gauges.png"), dpi=110)
-    plt.close(fig)
+    plot_gauge_waves(done, GAUGES, lambda t, x: H / np.cosh(gamma / D * C * (t - crest_time(x))) ** 2, gauge_waves,
+                     lambda g, x: f"{g}: {x / D:.0f} d from the inflow plane",
+                     os.path.join(fig_dir, "inflow_solitary_gauges.png"), D, 2.8)
     return [("inflow_solitary_gauges.png", "Inflow-made solitary wave at 5, 10, 15 d: the schemes against the "
              "analytic wave. `run_suite.py --build build --cases inflow_solitary`")]

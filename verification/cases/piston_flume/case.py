@@ -34,7 +34,7 @@ import math
 
 from suite import Run
 from suite.readers import series
-from suite.waves import crest, still_level
+from suite.waves import crest, plot_gauge_waves, still_level
 
 TITLE = "Piston wave maker: a solitary wave after 10 d (2D)"
 DECK = "../../../inputs/tsunami/piston_flume_2d.xml"
@@ -65,11 +65,20 @@ def front_time(x):
     return crest_time(x) - math.acosh(10.0) / (K * C)
 
 
-def metrics(run, out_dir):
+def gauge_waves(out_dir):
+    """Times and each gauge's eta from its own still level."""
     names, d = series(out_dir, "tsunami_gauges")
     t = d[:, 0]
-    raw = {g: d[:, names.index(f"{g} eta[m]")] for g in GAUGES}
-    found = {g: crest(t, raw[g] - still_level(t, raw[g], front_time(x)), crest_time(x)) for g, x in GAUGES.items()}
+    waves = {}
+    for g, x in GAUGES.items():
+        eta = d[:, names.index(f"{g} eta[m]")]
+        waves[g] = eta - still_level(t, eta, front_time(x))
+    return t, waves
+
+
+def metrics(run, out_dir):
+    t, waves = gauge_waves(out_dir)
+    found = {g: crest(t, waves[g], crest_time(x)) for g, x in GAUGES.items()}
     return {
         "height_error": abs(found["G2"][1] / H - 1.0),
         "speed_error": abs((GAUGES["G3"] - GAUGES["G1"]) / (found["G3"][0] - found["G1"][0]) / C - 1.0),
@@ -88,32 +97,13 @@ KNOWN_DEFECTS = {"height_error": 0.05}
 def figures(rows, fig_dir):
     import os
 
-    import matplotlib
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
     import numpy as np
     done = [r for r in rows if r["status"] == "completed"]
     if not done:
         return []
-    fig, axes = plt.subplots(3, 1, figsize=(8, 7), sharex=True)
     gamma = math.sqrt(3.0 * H / (4.0 * D))
-    for ax, (g, x) in zip(axes, GAUGES.items()):
-        tt = np.linspace(0.0, 2.8, 1000)
-        ax.plot(tt, H / np.cosh(gamma / D * C * (tt - CREST_TIME - (x - STROKE / 2) / C)) ** 2, color="0.4",
-                lw=1.5, label="analytic")
-        for r in sorted(done, key=lambda r: (r["scheme"], -r["spacing"])):
-            names, d = series(r["out_dir"], "tsunami_gauges")
-            t = d[:, 0]
-            eta = d[:, names.index(f"{g} eta[m]")]
-            eta = eta - still_level(t, eta, front_time(x))
-            ax.plot(t, eta, lw=0.9, label=f"{r['scheme']} d/dx {D / r['spacing']:.0f}")
-        ax.set_ylabel(f"{g} eta (m)")
-        ax.set_title(f"{g}: {(x - STROKE / 2) / D:.0f} d from the paddle's crest position", fontsize=9)
-        ax.grid(alpha=0.3)
-    axes[0].legend(fontsize=7, ncol=3)
-    axes[-1].set_xlabel("t (s)")
-    fig.tight_layout()
-    fig.savefig(os.path.join(fig_dir, "piston_flume_gauges.png"), dpi=110)
-    plt.close(fig)
+    plot_gauge_waves(done, GAUGES, lambda t, x: H / np.cosh(gamma / D * C * (t - crest_time(x))) ** 2, gauge_waves,
+                     lambda g, x: f"{g}: {(x - STROKE / 2) / D:.0f} d from the paddle's crest position",
+                     os.path.join(fig_dir, "piston_flume_gauges.png"), D, 2.8)
     return [("piston_flume_gauges.png", "Piston-made solitary wave at 5, 10, 15 d: the schemes against the analytic "
              "wave. `run_suite.py --build build --cases piston_flume`")]
