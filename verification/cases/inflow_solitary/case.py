@@ -19,7 +19,7 @@ still level over the 0.3 s before the analytic wave reaches 1 % of H there:
 Bounds: the issue's, 5 % on each. Quick run: EISPH at d/dx = 20.
 
 Measured (2 ranks, 2026-12-16): at d/dx = 20 the crest at G1, G2, G3 is
-0.986, 0.973, 0.961 H with EISPH (41 s; speed 0.9 % off c), 0.975, 1.071,
+0.986, 0.973, 0.961 H with EISPH (41 s; speed 0.9 % off c), 0.975, 0.929,
 1.047 H with ISPH (230 s; 3.2 %) and 0.945, 0.914, 0.863 H with WCSPH
 (171 s; 3.0 %); EISPH at d/dx = 10 is 0.94, 0.87, 0.91 H (6.5 s). Only
 EISPH at d/dx = 20 meets the 5 % on the height; the speeds all do.
