@@ -8,7 +8,9 @@ namespace nami {
 /// depth H from growing (doc/theory.md §6, verification case stability_alpha).
 double eisphDensityRelaxationLimit(double smoothingLength, double depth);
 
-/// Advective CFL number found stable (stability_cfl: stable at 0.2, blew up at 0.3).
-inline constexpr double eisphStableCflNumber = 0.2;
+/// Advective CFL number found stable on every map: stability_cfl (the dam
+/// break) stable at 0.2, blew up at 0.3; stability_tsunami (the breaking
+/// solitary wave) stable at 0.15, energy created at 0.2.
+inline constexpr double eisphStableCflNumber = 0.15;
 
 }  // namespace nami

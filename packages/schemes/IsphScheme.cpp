@@ -77,8 +77,10 @@ SchemeEntry isphEntry()
   e.declareParameters = declareIsphParameters;
   e.make2 = makeIsph<2>;
   e.make3 = makeIsph<3>;
-  // stability_cfl: stable at 0.5, blew up at 0.75; stability_alpha: stable to 0.1.
-  e.traits.stableCflNumber = 0.5;
+  // stability_cfl (dam break): stable at 0.3, blew up at 0.5; stability_tsunami
+  // (breaking solitary wave): stable at 0.1, energy created at 0.2;
+  // stability_alpha: stable to 0.1.
+  e.traits.stableCflNumber = 0.1;
   e.traits.stableDensityRelaxation = 0.1;
   e.traits.bytesPerParticle = isphBytesPerParticle;
   return e;

@@ -55,11 +55,13 @@ TEUCHOS_UNIT_TEST(StabilityGuard, LimitLowersEisphAlphaWarnKeepsItOffIsSilent)
 
 TEUCHOS_UNIT_TEST(StabilityGuard, WarnsAboutALargeCflNumber)
 {
-  const auto g = applyStabilityGuard(deck(0.0, "Limit", 0.3), "EISPH", 0.01, 0.3, 2.4);
+  // The largest found stable on every map: EISPH 0.15, ISPH 0.1 (doc/theory.md section 6).
+  const auto g = applyStabilityGuard(deck(0.0, "Limit", 0.2), "EISPH", 0.01, 0.3, 2.4);
   TEST_EQUALITY(g.notes.size(), 1u);
   TEST_ASSERT(g.notes[0].find("Nami/Time/CFL Number") != std::string::npos);
-  TEST_EQUALITY(applyStabilityGuard(deck(0.0, "Limit", 0.3), "ISPH", 0.01, 0.3, 2.4).notes.size(), 0u);
-  TEST_EQUALITY(applyStabilityGuard(deck(0.0, "Limit", 0.1), "EISPH", 0.01, 0.3, 2.4).notes.size(), 0u);
+  TEST_EQUALITY(applyStabilityGuard(deck(0.0, "Limit", 0.15), "EISPH", 0.01, 0.3, 2.4).notes.size(), 0u);
+  TEST_EQUALITY(applyStabilityGuard(deck(0.0, "Limit", 0.2), "ISPH", 0.01, 0.3, 2.4).notes.size(), 1u);
+  TEST_EQUALITY(applyStabilityGuard(deck(0.0, "Limit", 0.1), "ISPH", 0.01, 0.3, 2.4).notes.size(), 0u);
 }
 
 }  // namespace

@@ -13,9 +13,10 @@ initial 0.61 E). The runs at the defaults (CFL
 defaults with the guard on.
 
 Measured (2 ranks, 2026-12-16; verification/findings.md): EISPH is stable
-at CFL 0.05 and 0.1 (the default), creates energy at 0.2 (2.5 E) and blows
-up from 0.3 (by t = 0.26 s); ISPH is stable at 0.1, creates energy at 0.3
-(3.8 E) and blows up from 0.5. EISPH is stable for alpha from 0 to 0.03 and
+at CFL 0.05 to 0.15 (the default 0.1), creates energy at 0.2 (2.5 E) and
+blows up from 0.3 (by t = 0.26 s); ISPH is stable at 0.1, creates energy at
+0.2 and 0.3 (2.7 and 3.8 E) and blows up from 0.5. These set the guard's
+CFL limits (EISPH 0.15, ISPH 0.1; doc/theory.md section 6). EISPH is stable for alpha from 0 to 0.03 and
 creates energy at 0.1 (2.5 E); alpha = 3e-3 gives the least kinetic energy
 (0.63 E) and density error (2.4 %). The breaking wave halves the CFL margin
 the dam break leaves (verification/cases/stability_cfl).
@@ -31,7 +32,7 @@ DECK = "../../../inputs/tsunami/solitary_beach_2d.xml"
 REFERENCE = "criterion in verification/suite/stability.py (blow-up, density error > 10 %, energy created)."
 D, RATIO = 0.15, 0.3
 ENERGY = 8.0 / (3.0 * math.sqrt(3.0)) * 1000.0 * 9.81 * D ** 3 * RATIO ** 1.5
-CFLS = {"EISPH": (0.05, 0.1, 0.2, 0.3, 0.5, 0.75, 1.0), "ISPH": (0.1, 0.3, 0.5, 1.0)}
+CFLS = {"EISPH": (0.05, 0.1, 0.15, 0.2, 0.3, 0.5, 0.75, 1.0), "ISPH": (0.1, 0.2, 0.3, 0.5, 1.0)}
 ALPHAS = (0.0, 5e-4, 3e-3, 1e-2, 3e-2, 0.1)
 COMMON = {"Output/Snapshot Interval": "0", "Stability/Guard": "Off"}
 
