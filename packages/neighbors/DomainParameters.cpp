@@ -41,6 +41,11 @@ void declareDomainParameters(Teuchos::ParameterList& valid, int dim)
   addNumber(neighbors, "Skin", 0.1, 0.0, 2.0,
             "Extra search distance, as a fraction of the kernel support: lists are rebuilt only when a particle "
             "moved more than half of it (0 rebuilds every step)");
+  addEnum(neighbors, "Storage", "Automatic", {"Automatic", "Compact", "Indices"},
+          "How the neighbour lists are held between rebuilds; every choice gives the same results to the bit. "
+          "Compact: one bit per candidate of the cell stencil, about 70 bytes per particle in 3D; Indices: 4 bytes "
+          "per neighbour (about 570 bytes per particle in 3D, 200 in 2D), 15-30 % faster pair passes in 3D "
+          "(doc/performance.md); Automatic: Compact in 3D, Indices in 2D");
 }
 
 template <int Dim>
@@ -58,6 +63,9 @@ DomainSettings<Dim> domainSettingsFromParameters(const Teuchos::ParameterList& r
   }
   s.support = support;
   s.skin = root.sublist("Neighbors").get<double>("Skin") * support;
+  const auto storage = root.sublist("Neighbors").get<std::string>("Storage");
+  s.neighborStorage = storage == "Indices" || (storage == "Automatic" && Dim == 2) ? NeighborStorage::Indices
+                                                                                   : NeighborStorage::Compact;
   s.method = partitionMethodFromName(root.sublist("Partition").get<std::string>("Method"));
   s.imbalanceThreshold = root.sublist("Partition").get<double>("Imbalance Threshold");
   s.boundaryWeight = root.sublist("Partition").get<double>("Boundary Weight");

@@ -3,21 +3,24 @@
 #include <algorithm>
 #include <array>
 #include <climits>
+#include <cstdint>
 
 namespace nami {
 
 template <int Dim>
 std::size_t NeighborList<Dim>::bytes() const
 {
-  return (offsets_.capacity() + indices_.capacity()) * sizeof(int);
+  return (cellOfRow_.capacity() + cellStart_.capacity() + runs_.capacity() + particle_.capacity() +
+          indices_.capacity()) *
+             sizeof(int) +
+         (firstWord_.capacity() + offsets_.capacity()) * sizeof(std::size_t) + mask_.capacity() * sizeof(std::uint64_t);
 }
 
 namespace {
 // Each global cell is split into refine^Dim sub-cells for the search: the
 // (2 refine + 1)^Dim stencil then covers 15.6 R^3 instead of 27 R^3 in 3D.
 // The sub-grid is a refinement of the global grid, the same on every rank.
-constexpr int refine = 2;
-constexpr int reach = refine;  // sub-cells to visit on each side
+constexpr int reach = 2;  // sub-cells to visit on each side: NeighborList's refine
 }  // namespace
 
 namespace {
@@ -75,17 +78,54 @@ struct SortedCells {
   int numRuns;
 };
 
+// The rows as either storage wants them: one bit per candidate, each row
+// starting a new word, or the neighbours' local indices.
+struct CompactRows {
+  std::vector<std::size_t>& firstWord;
+  std::vector<std::uint64_t>& mask;
+  std::uint64_t bits = 0;
+  int c = 0;  // candidate ordinal in the row, modulo 64
+  void candidate(bool neighbour, int)
+  {
+    bits |= std::uint64_t{neighbour} << c;
+    if (++c == 64) {
+      mask.push_back(bits);
+      bits = 0;
+      c = 0;
+    }
+  }
+  void endRow()
+  {
+    if (c > 0) mask.push_back(bits);
+    bits = 0;
+    c = 0;
+    firstWord.push_back(mask.size());
+  }
+};
+
+struct IndexRows {
+  std::vector<std::size_t>& offsets;
+  std::vector<int>& indices;
+  void candidate(bool neighbour, int j)
+  {
+    if (neighbour) indices.push_back(j);
+  }
+  void endRow() { offsets.push_back(indices.size()); }
+};
+
 // The candidate scan of every owned particle, for one kind of displacement
-// (plain, or nearest image). A function of its own, with its data as
-// arguments, so that the compiler keeps them in registers as in a plain loop.
-template <int Dim, class Displacement>
-void searchRows(int numOwned, ConstFieldView x, const SortedCells& cells, double r2max, Displacement displacement,
-                std::vector<int>& offsets, std::vector<int>& indices)
+// (plain, or nearest image); returns the number of pairs. A function of its
+// own, with its data as arguments, so that the compiler keeps them in
+// registers as in a plain loop.
+template <int Dim, class Displacement, class Rows>
+std::size_t searchRows(int numOwned, ConstFieldView x, const SortedCells& cells, double r2max,
+                       Displacement displacement, Rows rows)
 {
   constexpr int width = 2 * reach + 1;
   const int* cellStart = cells.cellStart;
   const int* particle = cells.particle;
   const double* sortedX = cells.x;
+  std::size_t pairs = 0;
   for (int i = 0; i < numOwned; ++i) {
     double xi[Dim];
     for (int a = 0; a < Dim; ++a) xi[a] = x(i, a);
@@ -100,17 +140,22 @@ void searchRows(int numOwned, ConstFieldView x, const SortedCells& cells, double
           const double d = displacement(a, xi[a] - xj[a]);
           r2 += d * d;
         }
-        if (r2 <= r2max && particle[k] != i) indices.push_back(particle[k]);
+        const bool neighbour = r2 <= r2max && particle[k] != i;
+        pairs += neighbour;
+        rows.candidate(neighbour, particle[k]);
       }
     }
-    offsets.push_back(static_cast<int>(indices.size()));
+    rows.endRow();
   }
+  return pairs;
 }
 }  // namespace
 
 template <int Dim>
-void NeighborList<Dim>::build(const ParticleSet<Dim>& particles, const CellGrid<Dim>& grid, double radius)
+void NeighborList<Dim>::build(const ParticleSet<Dim>& particles, const CellGrid<Dim>& grid, double radius,
+                              NeighborStorage storage)
 {
+  static_assert(reach == refine, "the stencil reaches one cell: refine sub-cells");
   radius_ = radius;
   box_ = grid.periodicBox();
   const int numLocal = particles.numLocal();
@@ -160,52 +205,70 @@ void NeighborList<Dim>::build(const ParticleSet<Dim>& particles, const CellGrid<
   }
 
   // Counting sort by sub-cell, then by persistent ID inside each sub-cell.
-  std::vector<int> localCell(numEntries), cellStart(numCells + 1, 0);
+  std::vector<int> localCell(numEntries);
+  cellStart_.assign(numCells + 1, 0);
   for (int e = 0; e < numEntries; ++e) {
     int id = 0;
     for (int a = 0; a < Dim; ++a) id += (subCell[e * Dim + a] - lo[a]) * stride[a];
     localCell[e] = id;
-    ++cellStart[id + 1];
+    ++cellStart_[id + 1];
   }
-  for (std::size_t c = 0; c < numCells; ++c) cellStart[c + 1] += cellStart[c];
-  std::vector<int> sorted(numEntries);  // the particle of each entry, in sub-cell order
+  std::vector<int>().swap(subCell);
+  for (std::size_t c = 0; c < numCells; ++c) cellStart_[c + 1] += cellStart_[c];
+  particle_.resize(numEntries);  // the particle of each entry, in sub-cell order
   {
-    std::vector<int> fill(cellStart.begin(), cellStart.end() - 1);
-    for (int e = 0; e < numEntries; ++e) sorted[fill[localCell[e]]++] = particleOf.empty() ? e : particleOf[e];
+    std::vector<int> fill(cellStart_.begin(), cellStart_.end() - 1);
+    for (int e = 0; e < numEntries; ++e) particle_[fill[localCell[e]]++] = particleOf.empty() ? e : particleOf[e];
   }
   const GlobalId* ids = particles.ids();
   for (std::size_t c = 0; c < numCells; ++c)
-    if (cellStart[c + 1] - cellStart[c] > 1)
-      std::sort(sorted.begin() + cellStart[c], sorted.begin() + cellStart[c + 1],
+    if (cellStart_[c + 1] - cellStart_[c] > 1)
+      std::sort(particle_.begin() + cellStart_[c], particle_.begin() + cellStart_[c + 1],
                 [ids](int p, int q) { return ids[p] < ids[q]; });
+  // Entry i is particle i for every local one: the owned rows' sub-cells are the first entries'.
+  cellOfRow_.assign(localCell.begin(), localCell.begin() + numOwned);
+  std::vector<int>().swap(localCell);
 
   // Positions copied in sub-cell order, so the candidate scan reads memory
   // sequentially instead of hopping through the particle storage.
   std::vector<double> sortedX(static_cast<std::size_t>(numEntries) * Dim);
   for (int k = 0; k < numEntries; ++k)
-    for (int a = 0; a < Dim; ++a) sortedX[k * Dim + a] = x(sorted[k], a);
+    for (int a = 0; a < Dim; ++a) sortedX[k * Dim + a] = x(particle_[k], a);
 
   // The stencil as runs of 2 reach + 1 sub-cells adjacent along axis 0, which
   // are contiguous in the sorted order, visited in a fixed order.
-  constexpr int width = 2 * reach + 1;
-  std::vector<int> runs;
-  for (int k = 0; k < (Dim == 2 ? width : width * width); ++k) {
+  runs_.clear();
+  for (int k = 0; k < (Dim == 2 ? runWidth : runWidth * runWidth); ++k) {
     int rest = k, offset = -reach;
     for (int a = 1; a < Dim; ++a) {
-      offset += (rest % width - reach) * stride[a];
-      rest /= width;
+      offset += (rest % runWidth - reach) * stride[a];
+      rest /= runWidth;
     }
-    runs.push_back(offset);
+    runs_.push_back(offset);
   }
 
-  offsets_.assign(1, 0);
-  offsets_.reserve(numOwned + 1);
-  indices_.clear();
-  const SortedCells cells{localCell.data(), cellStart.data(), sorted.data(),
-                          sortedX.data(),   runs.data(),      static_cast<int>(runs.size())};
-  withDisplacement(box_, [&](auto displacement) {
-    searchRows<Dim>(numOwned, x, cells, radius * radius, displacement, offsets_, indices_);
-  });
+  const SortedCells cells{cellOfRow_.data(), cellStart_.data(), particle_.data(),
+                          sortedX.data(),    runs_.data(),      static_cast<int>(runs_.size())};
+  numRows_ = numOwned;
+  storage_ = storage;
+  if (storage == NeighborStorage::Indices) {
+    offsets_.assign(1, 0);
+    offsets_.reserve(numOwned + 1);
+    indices_.clear();
+    withDisplacement(box_, [&](auto displacement) {
+      numPairs_ = searchRows<Dim>(numOwned, x, cells, radius * radius, displacement, IndexRows{offsets_, indices_});
+    });
+    // The sorted cells served the search only.
+    for (auto* v : {&cellOfRow_, &cellStart_, &particle_}) std::vector<int>().swap(*v);
+  } else {
+    firstWord_.assign(1, 0);
+    firstWord_.reserve(numOwned + 1);
+    mask_.clear();
+    withDisplacement(box_, [&](auto displacement) {
+      numPairs_ = searchRows<Dim>(numOwned, x, cells, radius * radius, displacement, CompactRows{firstWord_, mask_});
+    });
+    mask_.push_back(0);  // the spare word decode() may read past the last row
+  }
 }
 
 NAMI_INSTANTIATE_FOR_DIMENSIONS(NeighborList)

@@ -96,7 +96,7 @@ void ParticleDomain<Dim>::rebuild(std::vector<GlobalId> discard)
   }
   {
     Teuchos::TimeMonitor timer(*Teuchos::TimeMonitor::getNewTimer("Nami: rebuild: neighbour list"));
-    list_.build(particles_, grid_, settings_.support + settings_.skin);
+    list_.build(particles_, grid_, settings_.support + settings_.skin, settings_.neighborStorage);
   }
 
   const ConstFieldView x = particles_.field(fields::position);

@@ -31,6 +31,7 @@ struct DomainSettings {
   std::array<bool, Dim> periodic{};  ///< axes whose faces wrap around (period upper - lower)
   double support = 0.0;              ///< kernel support radius
   double skin = 0.0;                 ///< extra search distance (absolute length)
+  NeighborStorage neighborStorage = NeighborStorage::Compact;
   PartitionMethod method = PartitionMethod::Metis;
   double imbalanceThreshold = 1.1;  ///< repartition when max/mean owned work exceeds it
   /// Work of a wall or dummy particle relative to a fluid one, in the partition's

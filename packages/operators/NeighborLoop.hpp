@@ -18,8 +18,7 @@ template <int Dim>
 class NeighborLoop {
  public:
   NeighborLoop(const NeighborList<Dim>& list, ConstFieldView position, const Kernel<Dim>& kernel)
-      : offsets_(list.offsets()),
-        indices_(list.indices()),
+      : list_(list),
         box_(list.box()),
         periodic_(box_.any()),
         x_(position),
@@ -80,22 +79,20 @@ class NeighborLoop {
   {
     double xi[Dim];
     for (int a = 0; a < Dim; ++a) xi[a] = x_(i, a);
-    for (int k = offsets_[i]; k < offsets_[i + 1]; ++k) {
-      const int j = indices_[k];
-      if (!select(j)) continue;
+    list_.forEachNeighbor(i, [&](int j) {
+      if (!select(j)) return;
       double rij[Dim];
       double r2 = 0.0;
       for (int a = 0; a < Dim; ++a) {
         rij[a] = displacement(a, xi[a] - x_(j, a));
         r2 += rij[a] * rij[a];
       }
-      if (r2 >= support2_) continue;
+      if (r2 >= support2_) return;
       visit(j, static_cast<const double*>(rij), std::sqrt(r2));
-    }
+    });
   }
 
-  const int* offsets_;
-  const int* indices_;
+  const NeighborList<Dim>& list_;
   PeriodicBox<Dim> box_;
   bool periodic_;
   ConstFieldView x_;

@@ -10,26 +10,25 @@ namespace {
 // function of its own, with the views as arguments, so that the compiler
 // keeps them in registers as in a plain loop.
 template <int Dim, class Displacement>
-void sumRows(int rows, const int* offsets, const int* neighbors, ConstFieldView x, ConstFieldView m, FieldView rho,
-             const double* onlyFluid, const Kernel<Dim>& kernel, Displacement displacement)
+void sumRows(const NeighborList<Dim>& list, ConstFieldView x, ConstFieldView m, FieldView rho, const double* onlyFluid,
+             const Kernel<Dim>& kernel, Displacement displacement)
 {
   const double w0 = kernel.value(0.0);
   const double support2 = kernel.support() * kernel.support();
   const double fluid = static_cast<double>(ParticleKind::Fluid);
-  for (int i = 0; i < rows; ++i) {
+  for (int i = 0; i < list.numRows(); ++i) {
     if (onlyFluid && onlyFluid[i] != fluid) continue;
     double xi[Dim];
     for (int a = 0; a < Dim; ++a) xi[a] = x(i, a);
     double sum = m(i) * w0;
-    for (int k = offsets[i]; k < offsets[i + 1]; ++k) {
-      const int j = neighbors[k];
+    list.forEachNeighbor(i, [&](int j) {
       double r2 = 0.0;
       for (int a = 0; a < Dim; ++a) {
         const double d = displacement(a, xi[a] - x(j, a));
         r2 += d * d;
       }
       if (r2 < support2) sum += m(j) * kernel.value(std::sqrt(r2));
-    }
+    });
     rho(i) = sum;
   }
 }
@@ -44,9 +43,8 @@ void computeSummationDensity(ParticleSet<Dim>& particles, const NeighborList<Dim
   const ConstFieldView x = std::as_const(particles).field(fields::position);
   const ConstFieldView m = std::as_const(particles).field(fields::mass);
   const FieldView rho = particles.field(fields::density);
-  withDisplacement(list.box(), [&](auto displacement) {
-    sumRows<Dim>(list.numRows(), list.offsets(), list.indices(), x, m, rho, onlyFluid, kernel, displacement);
-  });
+  withDisplacement(list.box(),
+                   [&](auto displacement) { sumRows<Dim>(list, x, m, rho, onlyFluid, kernel, displacement); });
 }
 
 template void computeSummationDensity<2>(ParticleSet<2>&, const NeighborList<2>&, const Kernel<2>&, DensityRows);

@@ -30,8 +30,6 @@ void PressureMatrix<Dim>::buildPattern(const ParticleSet<Dim>& particles, const 
 {
   using LocalGraph = typename Matrix::local_graph_device_type;
   const int n = list.numRows();
-  const int* offsets = list.offsets();
-  const int* indices = list.indices();
   const std::size_t entries = list.numPairs() + n;
   typename LocalGraph::row_map_type::non_const_type rowPointers(
       Kokkos::ViewAllocateWithoutInitializing("ISPH row pointers"), n + 1);
@@ -39,24 +37,16 @@ void PressureMatrix<Dim>::buildPattern(const ParticleSet<Dim>& particles, const 
                                                             entries);
   const auto hostRowPointers = Kokkos::create_mirror_view(rowPointers);
   const auto hostColumns = Kokkos::create_mirror_view(columns);
-  neighbourPosition_.resize(list.numPairs());
-  diagonalPosition_.resize(n);
-  std::vector<std::pair<LocalIndex, int>> row;  // (column, list entry; -1 for the diagonal)
+  std::vector<LocalIndex> row;
+  std::size_t begin = 0;
   for (int i = 0; i < n; ++i) {
-    // Row i holds the diagonal and the neighbour list of i: it starts at offsets[i] + i.
-    const std::size_t begin = offsets[i] + i;
+    // Row i holds the diagonal and the neighbours of i, sorted by column.
     hostRowPointers(i) = begin;
-    row.assign(1, {i, -1});
-    for (int k = offsets[i]; k < offsets[i + 1]; ++k) row.emplace_back(indices[k], k);
-    if (row.size() > std::numeric_limits<std::uint16_t>::max())
-      throw std::runtime_error("ISPH: a pressure row of " + std::to_string(row.size()) +
-                               " entries exceeds the 65535 the slot table holds");
+    row.assign(1, i);
+    list.forEachNeighbor(i, [&](int j) { row.push_back(j); });
     std::sort(row.begin(), row.end());
-    for (std::size_t e = 0; e < row.size(); ++e) {
-      hostColumns(begin + e) = row[e].first;
-      const auto position = static_cast<std::uint16_t>(e);
-      (row[e].second < 0 ? diagonalPosition_[i] : neighbourPosition_[row[e].second]) = position;
-    }
+    std::copy(row.begin(), row.end(), &hostColumns(begin));
+    begin += row.size();
   }
   hostRowPointers(n) = entries;
   Kokkos::deep_copy(rowPointers, hostRowPointers);
@@ -69,7 +59,6 @@ void PressureMatrix<Dim>::buildPattern(const ParticleSet<Dim>& particles, const 
   matrix_ = Teuchos::rcp(new Matrix(particles.ownedMap(), particles.overlapMap(), rowPointers, columns, values));
   matrix_->expertStaticFillComplete(particles.ownedMap(), particles.ownedMap(), particles.haloImport());
   rhs_ = Teuchos::rcp(new MultiVector(particles.ownedMap(), 1));
-  list_ = &list;
 }
 
 template <int Dim>
@@ -85,32 +74,34 @@ void PressureMatrix<Dim>::assemble(const ParticleSet<Dim>& particles, const Pres
   double* values = valueView.data();
   std::fill(values, values + valueView.extent(0), 0.0);
   auto b = rhs_->getLocalViewHost(Tpetra::Access::OverwriteAll);
-  const int* offsets = list_->offsets();
-  const int* indices = list_->indices();
+  const auto graph = matrix_->getLocalMatrixHost().graph;
+  const auto* rowPointers = graph.row_map.data();
+  const LocalIndex* columns = graph.entries.data();
   for (int i = 0; i < rows.numRows(); ++i) {
-    double* row = values + offsets[i] + i;
+    double* row = values + rowPointers[i];
+    const LocalIndex* rowColumns = columns + rowPointers[i];
+    const std::size_t length = rowPointers[i + 1] - rowPointers[i];
+    // Where column j sits in the sorted row (a pair listed twice, possible
+    // only across a periodic box narrower than two supports, shares a slot).
+    const auto slot = [&](int j) {
+      return static_cast<std::size_t>(std::lower_bound(rowColumns, rowColumns + length, j) - rowColumns);
+    };
     double diagonal = 1.0, source = 0.0;
     switch (rows.row(i)) {
       case PressureRow::Fluid: {
-        // PressurePoisson visits the neighbours of row i in list order,
-        // skipping those outside the support, so a cursor finds each one's
-        // list entry.
-        int k = offsets[i];
         double sumA = 0.0, known = 0.0;
         rows.forEachFluidCoefficient(i, [&](int j, double a) {
-          while (indices[k] != j) ++k;
           sumA += a;
           if (rows.isUnknown(j))
-            row[neighbourPosition_[k]] = a;
+            row[slot(j)] += a;
           else
             known += a * pressure(j);
-          ++k;
         });
         if (sumA != 0.0) {
           diagonal = -sumA;
           source = -rows.source(i) - known;
         } else {  // no neighbour inside the support: P_i = 0
-          std::fill(row, row + (offsets[i + 1] - offsets[i]) + 1, 0.0);
+          std::fill(row, row + length, 0.0);
         }
         break;
       }
@@ -126,7 +117,7 @@ void PressureMatrix<Dim>::assemble(const ParticleSet<Dim>& particles, const Pres
         source = pressure(i);
         break;
     }
-    row[diagonalPosition_[i]] = diagonal;
+    row[slot(i)] = diagonal;
     b(i, 0) = source;
   }
 }
@@ -136,8 +127,7 @@ std::size_t PressureMatrix<Dim>::bytes() const
 {
   if (matrix_.is_null()) return 0;
   const std::size_t entries = tpetra::localNumEntries(*matrix_), rows = tpetra::localNumRows(*matrix_);
-  return entries * (sizeof(double) + sizeof(LocalIndex)) + (rows + 1) * sizeof(std::size_t) +
-         (neighbourPosition_.capacity() + diagonalPosition_.capacity()) * sizeof(std::uint16_t) + rows * sizeof(double);
+  return entries * (sizeof(double) + sizeof(LocalIndex)) + (rows + 1) * sizeof(std::size_t) + rows * sizeof(double);
 }
 
 NAMI_INSTANTIATE_FOR_DIMENSIONS(PressureMatrix)

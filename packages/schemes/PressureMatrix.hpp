@@ -50,18 +50,12 @@ class PressureMatrix {
   bool hasPattern() const;
   const Teuchos::RCP<Matrix>& matrix() const { return matrix_; }
   const Teuchos::RCP<MultiVector>& rightHandSide() const { return rhs_; }
-  /// Bytes of the matrix (values, columns, row offsets), the slot table and the right-hand side.
+  /// Bytes of the matrix (values, columns, row offsets) and the right-hand side.
   std::size_t bytes() const;
 
  private:
   Teuchos::RCP<Matrix> matrix_;
   Teuchos::RCP<MultiVector> rhs_;
-  const NeighborList<Dim>* list_ = nullptr;
-  // Where each coefficient sits inside its sorted row, while the pattern
-  // lasts: 2 bytes per neighbour-list entry and per row (a row is far
-  // shorter than 65536 entries; buildPattern checks).
-  std::vector<std::uint16_t> neighbourPosition_;  ///< of neighbour-list entry k
-  std::vector<std::uint16_t> diagonalPosition_;   ///< of row i
 };
 
 }  // namespace nami

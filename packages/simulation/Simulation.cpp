@@ -194,6 +194,7 @@ Simulation<Dim>::Simulation(const Teuchos::RCP<const Teuchos::Comm<int>>& comm, 
     }
   }
   setupSeconds_ = secondsSince(t0);
+  setupPeakBytes_ = static_cast<double>(peakResidentBytes());
 }
 
 template <int Dim>
@@ -552,14 +553,14 @@ template <int Dim>
 RunSummary Simulation<Dim>::summarize(const std::string& status, const std::string& message) const
 {
   const auto& comm = *particles_->comm();
-  double rss[2] = {static_cast<double>(peakResidentBytes()), 0.0};
+  double rss[3] = {static_cast<double>(peakResidentBytes()), 0.0, setupPeakBytes_ - startupPeakBytes_};
   rss[1] = rss[0] - startupPeakBytes_;
-  double rssAll[2] = {0.0, 0.0};
-  Teuchos::reduceAll(comm, Teuchos::REDUCE_SUM, 2, rss, rssAll);
-  double held[2] = {static_cast<double>(particles_->bytes() + domain_->neighbors().bytes()),
-                    static_cast<double>(scheme_->bytes())};
-  double heldAll[2] = {0.0, 0.0};
-  Teuchos::reduceAll(comm, Teuchos::REDUCE_SUM, 2, held, heldAll);
+  double rssAll[3] = {0.0, 0.0, 0.0};
+  Teuchos::reduceAll(comm, Teuchos::REDUCE_SUM, 3, rss, rssAll);
+  double held[3] = {static_cast<double>(particles_->bytes() + domain_->neighbors().bytes()),
+                    static_cast<double>(scheme_->bytes()), static_cast<double>(domain_->neighbors().bytes())};
+  double heldAll[3] = {0.0, 0.0, 0.0};
+  Teuchos::reduceAll(comm, Teuchos::REDUCE_SUM, 3, held, heldAll);
   const double n = static_cast<double>(particles_->numGlobal());
   const long steps = std::max<long>(totals_.steps, 1);
   const auto& timeList = input_.sublist("Time");
@@ -594,8 +595,10 @@ RunSummary Simulation<Dim>::summarize(const std::string& status, const std::stri
   s.set("wall seconds per simulated second", totals_.wallSeconds / std::max(totals_.simulatedTime, 1e-300));
   s.set("peak bytes per particle", rssAll[0] / n);
   s.set("peak bytes per particle above start-up", rssAll[1] / n);
+  s.set("set-up peak bytes per particle above start-up", rssAll[2] / n);
   s.set("held bytes per particle", heldAll[0] / n);
   s.set("solver bytes per particle", heldAll[1] / n);
+  s.set("neighbour list bytes per particle", heldAll[2] / n);
   s.set("neighbour-list rebuilds", static_cast<long>(domain_->counters().rebuilds));
   s.set("particles removed", static_cast<long>(domain_->counters().removed));
   s.set("particles deleted at the outflow plane", static_cast<long>(domain_->counters().deleted));
@@ -646,10 +649,11 @@ void Simulation<Dim>::reportSummary(const RunSummary& summary, std::ostream* log
           << get("wall seconds per step") << " s\n";
       out << "  peak memory " << get("peak bytes per particle")
           << " bytes/particle (sum of ranks' peak RSS over particles), "
-          << get("peak bytes per particle above start-up")
-          << " above the start-up footprint (libraries, MPI); held: fields and neighbour list "
-          << get("held bytes per particle") << ", pressure solver " << get("solver bytes per particle")
-          << " bytes/particle\n";
+          << get("peak bytes per particle above start-up") << " above the start-up footprint (libraries, MPI), "
+          << get("set-up peak bytes per particle above start-up")
+          << " by the end of the set-up; held: fields and neighbour list " << get("held bytes per particle")
+          << " (the list " << get("neighbour list bytes per particle") << "), pressure solver "
+          << get("solver bytes per particle") << " bytes/particle\n";
       out << "  neighbour-list rebuilds " << domain_->counters().rebuilds << ", particles removed (left the domain) "
           << domain_->counters().removed;
       if (domain_->settings().outflow) out << ", deleted at the outflow plane " << domain_->counters().deleted;

@@ -118,6 +118,7 @@ class Simulation {
   double setupSeconds_ = 0.0;
   /// This rank's peak RSS when the constructor began: libraries, MPI, the input.
   double startupPeakBytes_ = 0.0;
+  double setupPeakBytes_ = 0.0;  ///< peak resident bytes when the set-up ended
   RunTotals totals_;
   std::optional<SolitaryWave> solitaryWave_;     ///< Scene/Solitary Wave: initial surface and velocity
   std::optional<SpongeZone> sponge_;             ///< Boundaries/Sponge, applied after each step

@@ -3,7 +3,10 @@
 // test's rank count; and ghost values after a refresh. With periodic axes the
 // brute force takes every pair's nearest image (a formula of its own), and
 // the comparison is repeated after every particle drifted by a few spacings,
-// many of them across a periodic face (wrapped, none removed).
+// many of them across a periodic face (wrapped, none removed). The compact
+// storage (the domain's default) and the index storage must give the same
+// rows in the same order; a wide support makes stencil runs of more than
+// the 64 candidates one mask word holds.
 #include <algorithm>
 #include <map>
 
@@ -48,12 +51,34 @@ int mismatchingRows(const ParticleSet<Dim>& particles, const ParticleDomain<Dim>
   return mismatches;
 }
 
+// Rows of the domain's list that differ, in content or order, from the same
+// particles' list in index storage; the two storages' bytes.
 template <int Dim>
-void checkAgainstBruteForce(double jitter, const std::string& periodicAxes, Teuchos::FancyOStream& out, bool& success)
+int rowsDifferingFromIndexStorage(const ParticleSet<Dim>& particles, const ParticleDomain<Dim>& domain,
+                                  std::size_t& compactBytes, std::size_t& indexBytes)
+{
+  const auto& compact = domain.neighbors();
+  NeighborList<Dim> indices;
+  indices.build(particles, domain.grid(), compact.radius(), NeighborStorage::Indices);
+  compactBytes = compact.bytes();
+  indexBytes = indices.bytes();
+  int differing = indices.numRows() == compact.numRows() && indices.numPairs() == compact.numPairs() ? 0 : 1;
+  for (int i = 0; i < compact.numRows(); ++i) {
+    std::vector<int> a, b;
+    compact.forEachNeighbor(i, [&](int j) { a.push_back(j); });
+    indices.forEachNeighbor(i, [&](int j) { b.push_back(j); });
+    if (a != b) ++differing;
+  }
+  return differing;
+}
+
+template <int Dim>
+void checkAgainstBruteForce(double jitter, const std::string& periodicAxes, Teuchos::FancyOStream& out, bool& success,
+                            double supportInSpacings = 2.6)
 {
   auto comm = Teuchos::DefaultComm<int>::getComm();
   const double dx = Dim == 2 ? 0.025 : 0.08;
-  const double support = 2.6 * dx, skin = 0.3 * dx;
+  const double support = supportInSpacings * dx, skin = 0.3 * dx;
   auto particles = testing::makeBlock<Dim>(comm, dx, jitter);
   const GlobalId total = particles->numGlobal();
   ParticleDomain<Dim> domain(*particles, testing::periodicDomain<Dim>(support, skin, periodicAxes));
@@ -64,6 +89,16 @@ void checkAgainstBruteForce(double jitter, const std::string& periodicAxes, Teuc
       << ", ghosts " << particles->numGhosts() << ", pairs " << pairs << ", mismatching rows " << mismatches << "\n";
   TEST_EQUALITY_CONST(mismatches, 0);
   TEST_COMPARE(pairs, >, 0u);
+  std::size_t compactBytes = 0, indexBytes = 0;
+  const int differing = rowsDifferingFromIndexStorage(*particles, domain, compactBytes, indexBytes);
+  out << "rows differing between the storages " << differing << ", bytes compact " << compactBytes << ", indices "
+      << indexBytes << "\n";
+  TEST_EQUALITY_CONST(differing, 0);
+  // The compact rows hold a bit per candidate where the index rows hold 32
+  // per neighbour, and the 3D stencil has under 4 candidates per neighbour.
+  // (Not on periodic blocks this small: their images and the padded
+  // sub-cells' starts outweigh the rows.)
+  if (Dim == 3 && periodicAxes.empty() && particles->numOwned() > 0) TEST_COMPARE(4 * compactBytes, <, indexBytes);
   if (periodicAxes.empty()) return;
 
   FieldView x = particles->field(fields::position);
@@ -72,6 +107,7 @@ void checkAgainstBruteForce(double jitter, const std::string& periodicAxes, Teuc
       if (domain.settings().periodic[a]) x(i, a) += (a % 2 == 0 ? 2.5 : -1.7) * dx;
   domain.rebuild();
   mismatches = mismatchingRows(*particles, domain, pairs);
+  TEST_EQUALITY_CONST(rowsDifferingFromIndexStorage(*particles, domain, compactBytes, indexBytes), 0);
   int outside = 0;
   const ConstFieldView moved = std::as_const(*particles).field(fields::position);
   for (int i = 0; i < particles->numOwned(); ++i)
@@ -153,6 +189,18 @@ TEUCHOS_UNIT_TEST(NeighborList, PeriodicCloudMatchesBruteForce3D)
 TEUCHOS_UNIT_TEST(NeighborList, PeriodicXZCloudMatchesBruteForce3D)
 {
   checkAgainstBruteForce<3>(0.5, "XZ", out, success);
+}
+TEUCHOS_UNIT_TEST(NeighborList, WideSupportCloudMatchesBruteForce2D)
+{
+  checkAgainstBruteForce<2>(0.5, "", out, success, 8.0);
+}
+TEUCHOS_UNIT_TEST(NeighborList, WideSupportPeriodicCloudMatchesBruteForce2D)
+{
+  checkAgainstBruteForce<2>(0.5, "XY", out, success, 8.0);
+}
+TEUCHOS_UNIT_TEST(NeighborList, WideSupportCloudMatchesBruteForce3D)
+{
+  checkAgainstBruteForce<3>(0.5, "", out, success, 4.0);
 }
 TEUCHOS_UNIT_TEST(Ghosts, RefreshCopiesOwnedValues2D)
 {

@@ -96,6 +96,14 @@ add_test(NAME acceptance_wcsph_rank_independence
           ${MPIEXEC_EXECUTABLE} ${NAMI_MPIEXEC_FLAGS} -- --set "Physics/Turbulence Model=None")
 set_tests_properties(acceptance_wcsph_rank_independence PROPERTIES PROCESSORS 3 LABELS acceptance TIMEOUT 900)
 
+# The compact neighbour storage (3D's default) visits the same rows in the
+# same order on any decomposition, and as the index storage does: the SPHERIC
+# deck at its coarsest spacing through the impact on the box (300 steps).
+add_test(NAME acceptance_neighbor_storage_3d
+  COMMAND ${here}/neighbor_storage_agreement.sh $<TARGET_FILE:nami> ${inputs}/dam_break_3d.xml
+          ${runs}/neighbor_storage 300 ${MPIEXEC_EXECUTABLE} ${NAMI_MPIEXEC_FLAGS})
+set_tests_properties(acceptance_neighbor_storage_3d PROPERTIES PROCESSORS 3 LABELS acceptance TIMEOUT 900)
+
 add_test(NAME acceptance_restart_continues
   COMMAND ${here}/restart_continues.sh $<TARGET_FILE:nami> ${inputs}/dam_break_2d.xml ${runs}/restart
           ${MPIEXEC_EXECUTABLE} ${NAMI_MPIEXEC_FLAGS})
