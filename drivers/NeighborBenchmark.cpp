@@ -3,7 +3,7 @@
 //
 // Sample runs:
 //   mpirun -np 1 build/drivers/nami-bench-neighbors --dim 2 --particles 1e6
-//   mpirun -np 2 build/drivers/nami-bench-neighbors --dim 3 --particles 1e6 --repeat 5
+//   mpirun -np 2 build/drivers/nami-bench-neighbors --dim 3 --particles 1e6 --repeat 5 --storage Indices
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -18,6 +18,7 @@
 
 #include "core/Kernel.hpp"
 #include "core/PeakMemory.hpp"
+#include "neighbors/DomainParameters.hpp"
 #include "neighbors/ParticleDomain.hpp"
 #include "operators/SummationDensity.hpp"
 #include "scene/ParticleBuilder.hpp"
@@ -33,6 +34,7 @@ struct Options {
   double hOverDx = 1.3;
   std::string kernel = "Wendland C2";
   std::string partition = "METIS";
+  std::string storage = "Automatic";  // as Neighbors/Storage
 };
 
 double seconds(Clock::time_point a, Clock::time_point b)
@@ -66,6 +68,7 @@ void run(const Options& opt)
   settings.support = kernel.support();
   settings.skin = 0.1 * kernel.support();
   settings.method = partitionMethodFromName(opt.partition);
+  settings.neighborStorage = neighborStorageFromName(opt.storage, Dim);
   ParticleDomain<Dim> domain(*particles, settings);
   domain.rebuild();  // first distribution, not timed
   computeSummationDensity(*particles, domain.neighbors(), kernel);
@@ -89,20 +92,24 @@ void run(const Options& opt)
   Teuchos::reduceAll(*comm, Teuchos::REDUCE_SUM, pairs, Teuchos::outArg(pairsAll));
   double structures = static_cast<double>(particles->bytes() + domain.neighbors().bytes()), structuresAll = 0.0;
   Teuchos::reduceAll(*comm, Teuchos::REDUCE_SUM, structures, Teuchos::outArg(structuresAll));
+  double list = static_cast<double>(domain.neighbors().bytes()), listAll = 0.0;
+  Teuchos::reduceAll(*comm, Teuchos::REDUCE_SUM, list, Teuchos::outArg(listAll));
   double rss = static_cast<double>(peakResidentBytes() - rssBefore), rssAll = 0.0;
   Teuchos::reduceAll(*comm, Teuchos::REDUCE_SUM, rss, Teuchos::outArg(rssAll));
   const double n = static_cast<double>(particles->numGlobal());
   const double imbalance = domain.imbalance();  // collective
   if (comm->getRank() == 0) {
-    std::printf("dim %d  ranks %d  particles %.0f  kernel %s h/dx %.2f  partition %s\n", Dim, comm->getSize(), n,
-                opt.kernel.c_str(), opt.hOverDx, opt.partition.c_str());
+    std::printf("dim %d  ranks %d  particles %.0f  kernel %s h/dx %.2f  partition %s  neighbour storage %s\n", Dim,
+                comm->getSize(), n, opt.kernel.c_str(), opt.hOverDx, opt.partition.c_str(),
+                settings.neighborStorage == NeighborStorage::Compact ? "Compact" : "Indices");
     std::printf("neighbours/particle %.1f  imbalance %.3f\n", pairsAll / n, imbalance);
     std::printf("rebuild (migration+ghosts+list) %.4f s\n", rebuild);
     std::printf("density pass %.4f s  = %.3g pairs/s  = %.3g pairs/s/rank\n", density, pairsAll / density,
                 pairsAll / density / comm->getSize());
     std::printf("ghost exchange (position+density) %.4f s\n", ghosts);
     std::printf("rebuild / density pass %.2f\n", rebuild / density);
-    std::printf("bytes/particle: fields+ids+list %.0f  peak RSS growth %.0f\n", structuresAll / n, rssAll / n);
+    std::printf("bytes/particle: fields+ids+list %.0f (the list %.0f)  peak RSS growth %.0f\n", structuresAll / n,
+                listAll / n, rssAll / n);
   }
   Teuchos::TimeMonitor::summarize(std::cout, false, true, false);
 }
@@ -126,8 +133,16 @@ int main(int argc, char* argv[])
       opt.kernel = value;
     else if (key == "--partition")
       opt.partition = value;
-    else {
-      std::fprintf(stderr, "unknown option %s; accepted: --dim --particles --repeat --h-over-dx --kernel --partition\n",
+    else if (key == "--storage") {
+      if (value != "Automatic" && value != "Compact" && value != "Indices") {
+        std::fprintf(stderr, "--storage %s: accepted: Automatic, Compact, Indices\n", value.c_str());
+        return 2;
+      }
+      opt.storage = value;
+    } else {
+      std::fprintf(stderr,
+                   "unknown option %s; accepted: --dim --particles --repeat --h-over-dx --kernel --partition "
+                   "--storage (Automatic, Compact, Indices)\n",
                    key.c_str());
       return 2;
     }

@@ -48,6 +48,11 @@ void declareDomainParameters(Teuchos::ParameterList& valid, int dim)
           "(doc/performance.md); Automatic: Compact in 3D, Indices in 2D");
 }
 
+NeighborStorage neighborStorageFromName(const std::string& name, int dim)
+{
+  return name == "Indices" || (name == "Automatic" && dim == 2) ? NeighborStorage::Indices : NeighborStorage::Compact;
+}
+
 template <int Dim>
 DomainSettings<Dim> domainSettingsFromParameters(const Teuchos::ParameterList& root, double support)
 {

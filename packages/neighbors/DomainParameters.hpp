@@ -16,6 +16,10 @@ void declareDomainParameters(Teuchos::ParameterList& valid, int dim);
 /// XY (and Z, XZ, YZ, XYZ in 3D).
 std::vector<std::string> periodicAxesNames(int dim);
 
+/// The storage that "Neighbors/Storage" names in `dim` dimensions
+/// (Automatic: Compact in 3D, Indices in 2D).
+NeighborStorage neighborStorageFromName(const std::string& name, int dim);
+
 /// Settings from a validated input root (its "Domain", "Neighbors" and
 /// "Partition" sublists) for a kernel of the given support.
 template <int Dim>

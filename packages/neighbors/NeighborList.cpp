@@ -80,26 +80,23 @@ struct SortedCells {
 
 // The rows as either storage wants them: one bit per candidate, each row
 // starting a new word, or the neighbours' local indices.
+// The mask words are counted before the scan (a row's candidates are known
+// from the sub-cells' starts), so the mask is allocated once at its size.
 struct CompactRows {
-  std::vector<std::size_t>& firstWord;
-  std::vector<std::uint64_t>& mask;
-  std::uint64_t bits = 0;
-  int c = 0;  // candidate ordinal in the row, modulo 64
+  std::uint64_t* word;  // the current row's current word, zeroed beforehand
+  int c = 0;            // candidate ordinal in the row, modulo 64
   void candidate(bool neighbour, int)
   {
-    bits |= std::uint64_t{neighbour} << c;
+    *word |= std::uint64_t{neighbour} << c;
     if (++c == 64) {
-      mask.push_back(bits);
-      bits = 0;
+      ++word;
       c = 0;
     }
   }
   void endRow()
   {
-    if (c > 0) mask.push_back(bits);
-    bits = 0;
+    if (c > 0) ++word;
     c = 0;
-    firstWord.push_back(mask.size());
   }
 };
 
@@ -261,13 +258,19 @@ void NeighborList<Dim>::build(const ParticleSet<Dim>& particles, const CellGrid<
     // The sorted cells served the search only.
     for (auto* v : {&cellOfRow_, &cellStart_, &particle_}) std::vector<int>().swap(*v);
   } else {
-    firstWord_.assign(1, 0);
-    firstWord_.reserve(numOwned + 1);
-    mask_.clear();
+    firstWord_.resize(numOwned + 1);
+    firstWord_[0] = 0;
+    for (int i = 0; i < numOwned; ++i) {
+      std::size_t candidates = 0;
+      for (int offset : runs_)
+        candidates += cellStart_[cellOfRow_[i] + offset + runWidth] - cellStart_[cellOfRow_[i] + offset];
+      firstWord_[i + 1] = firstWord_[i] + (candidates + 63) / 64;
+    }
+    // One spare word at the end, which decode() may read past the last row.
+    mask_.assign(firstWord_[numOwned] + 1, 0);
     withDisplacement(box_, [&](auto displacement) {
-      numPairs_ = searchRows<Dim>(numOwned, x, cells, radius * radius, displacement, CompactRows{firstWord_, mask_});
+      numPairs_ = searchRows<Dim>(numOwned, x, cells, radius * radius, displacement, CompactRows{mask_.data()});
     });
-    mask_.push_back(0);  // the spare word decode() may read past the last row
   }
 }
 

@@ -60,13 +60,13 @@ void declareIsphParameters(Teuchos::ParameterList& scheme)
   markFreeForm(preconditioner);
 }
 
-// The matrix (values 8 bytes and column indices 4 per entry, the 2-byte slot
-// table) and the Krylov vectors (GMRES: Num Blocks + 1, else about 5).
+// The matrix (values 8 bytes and column indices 4 per entry) and the Krylov vectors (GMRES: Num Blocks + 1, else about
+// 5).
 double isphBytesPerParticle(const Teuchos::ParameterList& scheme, double latticeNeighbours)
 {
   const auto& solver = scheme.sublist("Linear Solver");
   const int vectors = solver.isType<int>("Num Blocks") ? solver.get<int>("Num Blocks") + 1 : 5;
-  return 14.0 * latticeNeighbours + 8.0 * vectors;
+  return 12.0 * latticeNeighbours + 8.0 * vectors;
 }
 
 SchemeEntry isphEntry()

@@ -14,6 +14,7 @@
 #include "core/PeakMemory.hpp"
 #include "core/RawMpi.hpp"
 #include "input/InputValidation.hpp"
+#include "neighbors/DomainParameters.hpp"
 #include "schemes/SchemeParameters.hpp"
 #include "schemes/SchemeRegistry.hpp"
 
@@ -24,22 +25,27 @@ constexpr double gib = 1024.0 * 1024.0 * 1024.0;
 
 // The bytes a particle costs above the start-up footprint:
 //
-//   B = P (8 F + 4 n) [+ 14 n + 8 (k + 1) with ISPH]
+//   B = P (8 F + L) [+ 12 n + 8 (k + 1) with ISPH]
 //
 // n: lattice points within the kernel support (25 in 2D, 93 in 3D at
-// h = 1.5 dx), each one int of the neighbour list (NeighborList stores
-// every pair from both sides); F: the doubles of the particle's fields,
-// owned and ghost rows together, F = 32 in 2D, 62 in 3D (the run summary's
-// "held bytes per particle" less the neighbour list: 357 and 872 bytes on
-// the dam breaks at 1.2e5 and 6.7e4 particles, 2 ranks); P = 1.6 the peak
-// over what is held (rebuild and migration buffers, Tpetra maps: measured
-// 1.35 in 3D and 1.73 in 2D). ISPH adds its matrix, n entries a row with
-// value, column and slot (14 bytes each, schemes/PressureMatrix.hpp), and
-// k vectors: the GMRES basis of k = Num Blocks, or about 5 for CG and the
-// other short recurrences. Measured peaks above start-up: EISPH 638 (2D,
-// model 570) and 1180 (3D, model 1389).
+// h = 1.5 dx); s: those within the search radius, support + skin (34 and
+// 150 at the default skin 0.1). L: the neighbour list, 4 s + 8 bytes in
+// index storage (every pair from both sides, and the row offset), c s / 8 +
+// 21 in compact storage (a bit per stencil candidate, c = 2.0 candidates per
+// neighbour in 2D and 3.7 in 3D, and per row its offset, sub-cell and sorted
+// entry; NeighborList.hpp). F: the doubles of the particle's fields, owned
+// and ghost rows together, with the Tpetra maps, imports and rebuild buffers
+// they bring; P = 1.6 the peak over what is held. F = 32 in 2D (the dam break
+// at 1.2e5 particles, 2 ranks, index storage: measured 638 bytes above
+// start-up, model 640) and 29 in 3D (the SPHERIC deck at 9.9e5 particles,
+// 2 ranks: compact storage measured 519, model 519; index storage measured
+// 1101, model 1344). ISPH adds its matrix, n entries a row with value and
+// column (12 bytes each, schemes/PressureMatrix.hpp), and k vectors: the
+// GMRES basis of k = Num Blocks, or about 5 for CG and the other short
+// recurrences.
 constexpr double peakFactor = 1.6;
-constexpr double fieldDoubles[2] = {32.0, 62.0};
+constexpr double fieldDoubles[2] = {32.0, 29.0};
+constexpr double candidatesPerNeighbour[2] = {2.0, 3.7};
 
 template <int Dim>
 int latticePointsWithin(double radius, double dx)
@@ -95,7 +101,12 @@ MemoryEstimate estimateMemory(const Teuchos::Comm<int>& comm, const Teuchos::Par
   e.particlesPerRank = static_cast<double>(e.particles.total()) / ranks * std::min(imbalance, double(ranks));
   e.latticeNeighbours = latticePointsWithin<Dim>(kernel.support(), scene.spacing);
   const double n = e.latticeNeighbours;
-  e.bytesPerParticle = peakFactor * (8.0 * fieldDoubles[Dim - 2] + 4.0 * n);
+  const auto& neighbors = input.sublist("Neighbors");
+  const double searched =
+      latticePointsWithin<Dim>(kernel.support() * (1.0 + neighbors.get<double>("Skin")), scene.spacing);
+  const bool compact = neighborStorageFromName(neighbors.get<std::string>("Storage"), Dim) == NeighborStorage::Compact;
+  const double list = compact ? candidatesPerNeighbour[Dim - 2] * searched / 8.0 + 21.0 : 4.0 * searched + 8.0;
+  e.bytesPerParticle = peakFactor * (8.0 * fieldDoubles[Dim - 2] + list);
   const auto& schemeList = input.sublist("Scheme");
   if (schemeName(schemeList) != "None") {
     const SchemeTraits& traits = schemeRegistry().find(schemeName(schemeList)).traits;
