@@ -43,9 +43,9 @@ void declareDomainParameters(Teuchos::ParameterList& valid, int dim)
             "moved more than half of it (0 rebuilds every step)");
   addEnum(neighbors, "Storage", "Automatic", {"Automatic", "Compact", "Indices"},
           "How the neighbour lists are held between rebuilds; every choice gives the same results to the bit. "
-          "Compact: one bit per candidate of the cell stencil, about 70 bytes per particle in 3D; Indices: 4 bytes "
-          "per neighbour (about 570 bytes per particle in 3D, 200 in 2D), 15-30 % faster pair passes in 3D "
-          "(doc/performance.md); Automatic: Compact in 3D, Indices in 2D");
+          "Compact: one bit per candidate of the cell stencil, about 90 bytes per particle in 3D; Indices: 4 bytes "
+          "per neighbour (about 570 bytes per particle in 3D, 150 in 2D), pair passes up to 1.5 times as fast "
+          "and a 3D step 8-28 % shorter (doc/performance.md); Automatic: Compact in 3D, Indices in 2D");
 }
 
 NeighborStorage neighborStorageFromName(const std::string& name, int dim)

@@ -37,14 +37,16 @@ constexpr double gib = 1024.0 * 1024.0 * 1024.0;
 // and ghost rows together, with the Tpetra maps, imports and rebuild buffers
 // they bring; P = 1.6 the peak over what is held. F = 32 in 2D (the dam break
 // at 1.2e5 particles, 2 ranks, index storage: measured 638 bytes above
-// start-up, model 640) and 29 in 3D (the SPHERIC deck at 9.9e5 particles,
-// 2 ranks: compact storage measured 519, model 519; index storage measured
-// 1101, model 1344). ISPH adds its matrix, n entries a row with value and
+// start-up, model 640) and 18 in 3D, calibrated where the estimate decides
+// whether a run fits: the SPHERIC deck on 2 ranks in compact storage
+// measured 349 bytes at 4.9e7 particles and 370 at 3.0e7 (model 376), 519 at
+// 1e6 (the rebuild's and passes' transients weigh more on a small run).
+// ISPH adds its matrix, n entries a row with value and
 // column (12 bytes each, schemes/PressureMatrix.hpp), and k vectors: the
 // GMRES basis of k = Num Blocks, or about 5 for CG and the other short
 // recurrences.
 constexpr double peakFactor = 1.6;
-constexpr double fieldDoubles[2] = {32.0, 29.0};
+constexpr double fieldDoubles[2] = {32.0, 18.0};
 constexpr double candidatesPerNeighbour[2] = {2.0, 3.7};
 
 template <int Dim>

@@ -104,6 +104,13 @@ add_test(NAME acceptance_neighbor_storage_3d
           ${runs}/neighbor_storage 300 ${MPIEXEC_EXECUTABLE} ${NAMI_MPIEXEC_FLAGS})
 set_tests_properties(acceptance_neighbor_storage_3d PROPERTIES PROCESSORS 3 LABELS acceptance TIMEOUT 900)
 
+# The scale deck runs as shipped, at a spacing for a test (its 5e7-particle
+# default is a benchmark, doc/performance.md).
+add_test(NAME acceptance_scale_deck_coarse
+  COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} 2 ${NAMI_MPIEXEC_FLAGS} $<TARGET_FILE:nami>
+          ${inputs}/scale_3d.xml --set "Scene/Particle Spacing=0.04" --set "Output/Directory=${runs}/scale_coarse")
+set_tests_properties(acceptance_scale_deck_coarse PROPERTIES PROCESSORS 2 LABELS acceptance TIMEOUT 300)
+
 add_test(NAME acceptance_restart_continues
   COMMAND ${here}/restart_continues.sh $<TARGET_FILE:nami> ${inputs}/dam_break_2d.xml ${runs}/restart
           ${MPIEXEC_EXECUTABLE} ${NAMI_MPIEXEC_FLAGS})
