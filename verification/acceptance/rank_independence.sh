@@ -5,10 +5,8 @@
 set -eu
 nami=$1 deck=$2 work=$3 scheme=$4 mpiexec=$5
 shift 5
-mpi_flags=() options=()
-while [ $# -gt 0 ] && [ "$1" != -- ]; do mpi_flags+=("$1"); shift; done
-[ $# -gt 0 ] && shift
-options=("$@")
+. "$(dirname "$0")/mpi_arguments.sh"
+split_mpi_arguments "$@"
 rm -rf "$work" && mkdir -p "$work"
 for np in 1 2 3; do
   "$mpiexec" -np $np "${mpi_flags[@]}" "$nami" "$deck" --set "Scheme/Name=$scheme" \

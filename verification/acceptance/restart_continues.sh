@@ -5,11 +5,10 @@
 set -eu
 nami=$1 deck=$2 work=$3 mpiexec=$4
 shift 4
-mpi_flags=()
-while [ $# -gt 0 ] && [ "$1" != -- ]; do mpi_flags+=("$1"); shift; done
-[ $# -gt 0 ] && shift
+. "$(dirname "$0")/mpi_arguments.sh"
+split_mpi_arguments "$@"
 rm -rf "$work" && mkdir -p "$work"
-common=(--set "Output/Snapshot Interval=0" --set "Output/Checkpoint Interval=800" "$@")
+common=(--set "Output/Snapshot Interval=0" --set "Output/Checkpoint Interval=800" "${options[@]}")
 # Uninterrupted: 1200 steps on 2 ranks, a checkpoint at step 800.
 "$mpiexec" -np 2 "${mpi_flags[@]}" "$nami" "$deck" "${common[@]}" --set "Time/Maximum Steps=1200" \
   --set "Output/Directory=$work/whole" > "$work/whole.log"
