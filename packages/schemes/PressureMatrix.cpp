@@ -1,10 +1,8 @@
 #include "schemes/PressureMatrix.hpp"
 
 #include <algorithm>
-#include <limits>
-#include <stdexcept>
-#include <string>
 #include <utility>
+#include <vector>
 
 #include <Tpetra_CrsMatrix.hpp>
 #include <Tpetra_MultiVector.hpp>

@@ -19,8 +19,6 @@
 // The graph holds each row's neighbour list plus the diagonal, sorted by
 // column, with the particles' halo Import as the column Import; it lasts as
 // long as the neighbour lists. Each step only rewrites the values in place.
-#include <cstdint>
-#include <vector>
 
 #include <Teuchos_RCP.hpp>
 #include <Tpetra_CrsMatrix_fwd.hpp>
