@@ -45,10 +45,8 @@
 namespace nami {
 
 namespace fields {
-/// 0 for a particle in no buffer, else the label of the open boundary whose
-/// buffer holds it; minus the label for one discarded behind that buffer,
-/// moving on with it until the next rebuild drops it.
-inline const std::string openBoundary = "open boundary";
+// fields::openBoundary, the buffer label, is declared with the shared names
+// (core/ParticleSet.hpp): the wall contact reads it.
 /// The buffer particle's coordinate along the boundary's axis at X = 0.
 inline const std::string openBoundaryRest = "open boundary rest";
 }  // namespace fields

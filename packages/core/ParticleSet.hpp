@@ -38,6 +38,15 @@ inline const std::string kind = "kind";  // a ParticleKind, stored as a number
 /// Dim components, on runs with moving walls only: the wall's acceleration at
 /// wall and dummy particles (0 on fixed ones), for the Adami wall pressure.
 inline const std::string wallAcceleration = "wall acceleration";
+/// On runs with open boundaries only: 0 for a particle in no buffer, else the
+/// label of the open boundary whose buffer holds it; minus the label for one
+/// discarded behind that buffer, moving on with it until the next rebuild
+/// drops it (boundaries/OpenBoundary.hpp).
+inline const std::string openBoundary = "open boundary";
+/// With Scheme/Free Surface Detector = Position Divergence only: 1 on the
+/// fluid particles the detector puts on the free surface (P = 0), 0 on every
+/// other (operators/FreeSurface.hpp); without it the surface is rho < beta rho0.
+inline const std::string freeSurface = "free surface";
 }  // namespace fields
 
 enum class ParticleKind { Fluid = 0, Wall = 1, Dummy = 2 };

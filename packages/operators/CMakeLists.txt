@@ -1,4 +1,4 @@
 nami_add_package(operators
   SOURCES SummationDensity.cpp PressurePoisson.cpp Viscosity.cpp EddyViscosity.cpp PressureGradient.cpp
-          ParticleShifting.cpp SpongeLayer.cpp
+          ParticleShifting.cpp SpongeLayer.cpp WallContact.cpp FreeSurface.cpp
   DEPENDS Nami::neighbors)

@@ -51,7 +51,11 @@ ShiftReport applyFickianShift(ParticleSet<Dim>& particles, const NeighborLoop<Di
   const double maxShift = parameters.maxShiftRatio * parameters.spacing;
   const double inverseRho0 = 1.0 / parameters.referenceDensity;
   const double surfaceDensity = parameters.surfaceDensity;
-  const auto isSurface = [&](int j) { return kind(j) == fluidKind && rho(j) < surfaceDensity; };
+  const bool marked = particles.hasField(fields::freeSurface);  // the detector's marks, else the density
+  const ConstFieldView mark = marked ? view.field(fields::freeSurface) : ConstFieldView();
+  const auto isSurface = [&](int j) {
+    return kind(j) == fluidKind && (marked ? mark(j) != 0.0 : rho(j) < surfaceDensity);
+  };
 
   // Per owned particle: the shift, and the velocity and pressure changes, all
   // from the fields before any particle moved; applied afterwards.

@@ -34,8 +34,9 @@
 // a whole run at dx = 1/25, 1/50, 1/100; in the 2D dam break about 1000 by
 // t = 0.8 s.
 //
-// Free surface. A fluid particle with rho_i < beta rho0 (the PPE's surface
-// row, PressurePoisson.hpp) is not shifted: its concentration gradient is the
+// Free surface. A fluid particle on the PPE's surface rows (rho_i < beta
+// rho0, or marked by the position-divergence detector; PressurePoisson.hpp)
+// is not shifted: its concentration gradient is the
 // missing half of its support and would push it out of the fluid. A fluid
 // particle with a surface particle in its support (near-surface) is shifted
 // only tangentially, dr_i -> (I - n n) dr_i (Lind 2012: no shift along the

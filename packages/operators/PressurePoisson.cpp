@@ -26,6 +26,8 @@ void PressurePoisson<Dim>::prepare(ParticleSet<Dim>& particles, const NeighborLi
   mass_ = p.field(fields::mass);
   kind_ = p.field(fields::kind);
   density_ = p.field(fields::density);
+  marked_ = p.hasField(fields::freeSurface);
+  surfaceMark_ = marked_ ? p.field(fields::freeSurface) : ConstFieldView{};
   const ConstFieldView rho = density_;
   const ConstFieldView u = p.field(fields::velocity);
   const ConstFieldView pressure = p.field(fields::pressure);
@@ -47,7 +49,7 @@ void PressurePoisson<Dim>::prepare(ParticleSet<Dim>& particles, const NeighborLi
   const double relaxation = settings_.densityRelaxation / (dt * dt);
   for (int i = 0; i < n; ++i) {
     if (kind_(i) == fluidKind) {
-      if (rho(i) < surfaceDensity_) continue;  // free surface: P = 0
+      if (isSurface(i)) continue;  // free surface: P = 0
       // div u*_i = sum_j V_j (u*_j - u*_i) . grad_i W_ij; wall and dummy particles hold the wall's velocity.
       double divergence = 0.0, sumA = 0.0, sumAP = 0.0;
       loop_->forEachPair(i, [&](int j, const double* rij, double r, double F) {

@@ -8,7 +8,8 @@
 //   fluid    sum_j A_ij (P_i - P_j) = B_i                         (eq. 10)
 //            A_ij = m_j (2/rho0) r_ij.grad W_ij / (r_ij^2 + eta^2)  (eq. 12)
 //            B_i  = rho0/dt div u*_i + alpha (rho0 - rho_i)/dt^2    (eq. 13)
-//   surface  P_i = 0  (fluid with rho_i < beta rho0: the free surface)
+//   surface  P_i = 0  (the free surface: fluid with rho_i < beta rho0, or the
+//            particles fields::freeSurface marks when the run has that field)
 //   boundary P_b = sum_f w_bf P_f + c_b, Adami et al. (2012) eq. (27):
 //            w_bf = W_bf / sum_f W_bf,  c_b = g.sum_f rho_f (x_b - x_f) W_bf / sum_f W_bf
 //
@@ -65,7 +66,9 @@ class PressurePoisson {
   /// Whether local particle j (owned or ghost) is an unknown of the system:
   /// a fluid particle at or above the surface density. Every other particle
   /// has a known pressure (P = 0 on the surface, the wall extrapolation).
-  bool isUnknown(int j) const { return kind_(j) == fluidKind && density_(j) >= surfaceDensity_; }
+  bool isUnknown(int j) const { return kind_(j) == fluidKind && !isSurface(j); }
+  /// Whether fluid particle j (owned or ghost) is on the free surface.
+  bool isSurface(int j) const { return marked_ ? surfaceMark_(j) != 0.0 : density_(j) < surfaceDensity_; }
   /// False when no rank has a surface or boundary row: P is then free up to a constant.
   bool hasDirichletRows() const { return hasDirichletRows_; }
   const PressurePoissonSettings<Dim>& settings() const { return settings_; }
@@ -121,6 +124,8 @@ class PressurePoisson {
   ConstFieldView mass_;
   ConstFieldView kind_;
   ConstFieldView density_;
+  bool marked_ = false;  ///< the particles carry fields::freeSurface
+  ConstFieldView surfaceMark_;
 };
 
 }  // namespace nami

@@ -199,14 +199,34 @@ SceneLayout<Dim> sceneLayout(const Teuchos::Comm<int>& comm, const Teuchos::Para
   } else {
     const auto& tank = sceneList.sublist("Tank");
     const auto& column = sceneList.sublist("Water Column");
-    const auto tankLo = pointOf<Dim>(tank, "Inner Lower Corner"), tankHi = pointOf<Dim>(tank, "Inner Upper Corner");
-    const auto lo = pointOf<Dim>(column, "Lower Corner"), hi = pointOf<Dim>(column, "Upper Corner");
+    const auto tankLo = pointOf<Dim>(tank, "Inner Lower Corner");
+    auto tankHi = pointOf<Dim>(tank, "Inner Upper Corner");
+    auto lo = pointOf<Dim>(column, "Lower Corner"), hi = pointOf<Dim>(column, "Upper Corner");
     requireBox<Dim>(tankLo, tankHi, dx, "Nami/Scene/Tank");
     requireBox<Dim>(lo, hi, dx, "Nami/Scene/Water Column");
     if (!inside<Dim>(lo, tankLo, tankHi) || !inside<Dim>(hi, tankLo, tankHi))
       throw InputError("Nami/Scene/Water Column: the column must lie inside the tank's inner box");
+    if (layout.solitaryWave) requireWaveFitsTank<Dim>(*layout.solitaryWave, tankLo, tankHi, hi, dx);
+    // One lattice for the tank: every box's faces on the nearest plane
+    // tankLo + n dx, so that walls, water and obstacle tile with no seam. A
+    // box whose extent is not a whole number of spacings would otherwise end
+    // off its neighbours' lattice, and at a corner leave a gap between two
+    // walls' particles through which fluid leaks.
+    auto snap = [&](const std::string& path, Point<Dim> p) {
+      const Point<Dim> given = p;
+      for (int a = 0; a < Dim; ++a) p[a] = tankLo[a] + std::round((p[a] - tankLo[a]) / dx) * dx;
+      for (int a = 0; a < Dim; ++a)
+        if (std::abs(p[a] - given[a]) > 1e-9 * dx) {
+          layout.notes.push_back("'" + path + "' " + text<Dim>(given) + " is placed at " + text<Dim>(p) +
+                                 ", on the tank's lattice");
+          break;
+        }
+      return p;
+    };
+    tankHi = snap("Nami/Scene/Tank/Inner Upper Corner", tankHi);
+    lo = snap("Nami/Scene/Water Column/Lower Corner", lo);
+    hi = snap("Nami/Scene/Water Column/Upper Corner", hi);
     if (layout.solitaryWave) {
-      requireWaveFitsTank<Dim>(*layout.solitaryWave, tankLo, tankHi, hi, dx);
       layout.solitaryWave->stillLevel = hi[Dim - 1];
       appendSolitaryWaveColumn<Dim>(boxes, *layout.solitaryWave, lo, hi, dx);
     } else {
@@ -220,8 +240,10 @@ SceneLayout<Dim> sceneLayout(const Teuchos::Comm<int>& comm, const Teuchos::Para
     layout.wallThickness = layers * dx;
     const auto& obstacle = sceneList.sublist("Obstacle");
     if (obstacle.get<bool>("Enabled")) {
-      const auto oLo = pointOf<Dim>(obstacle, "Lower Corner"), oHi = pointOf<Dim>(obstacle, "Upper Corner");
+      auto oLo = pointOf<Dim>(obstacle, "Lower Corner"), oHi = pointOf<Dim>(obstacle, "Upper Corner");
       requireBox<Dim>(oLo, oHi, dx, "Nami/Scene/Obstacle");
+      oLo = snap("Nami/Scene/Obstacle/Lower Corner", oLo);
+      oHi = snap("Nami/Scene/Obstacle/Upper Corner", oHi);
       const std::size_t first = boxes.size();
       appendSolidBox<Dim>(boxes, oLo, oHi, dx);
       layout.obstacle = filledRegion(boxes, first);

@@ -44,7 +44,10 @@ struct SceneLayout {
   std::vector<ExtraParticle<Dim>> extras;
   DropSettings<Dim> drop;  ///< Type = Drop only
   double spacing = 0.0;
-  /// Type = Tank: the inner box (fluid side) and the wall thickness around it.
+  /// Where the layout moved a deck's corner (a Tank scene's boxes go on one
+  /// lattice), one line each, for the run log.
+  std::vector<std::string> notes;
+  /// Type = Tank: the inner box (fluid side, on the lattice) and the wall thickness around it.
   std::optional<AxisBox<Dim>> tankInner;
   double wallThickness = 0.0;
   /// The obstacle as its particles fill it (the extent rounded to whole spacings).

@@ -17,6 +17,14 @@ void declareProjectionParameters(Teuchos::ParameterList& scheme)
             "eta^2 = factor * h^2 keeps the denominators of eq. (10) and of the viscosity away from zero");
   addNumber(scheme, "Surface Density Ratio", 0.95, 0.0, 1.0,
             "beta: a fluid particle with summation density below beta * rho0 is on the free surface (P = 0)");
+  addEnum(scheme, "Free Surface Detector", "Density", {"Density", "Position Divergence"},
+          "Which fluid particles are on the free surface (P = 0): Density: summation density below Surface "
+          "Density Ratio * rho0; Position Divergence: the SPH divergence of position below Surface Divergence "
+          "Ratio * Dim (E.-S. Lee et al. 2008), which disorder inside the fluid does not reach "
+          "(operators/FreeSurface.hpp, doc/theory.md)");
+  addNumber(scheme, "Surface Divergence Ratio", 0.75, 0.05, 1.0,
+            "Free Surface Detector = Position Divergence: a fluid particle with div r below this times Dim is "
+            "on the free surface (div r is Dim in the fluid's interior, about Dim/2 on a flat surface)");
   addBool(scheme, "Clamp Negative Pressure", true,
           "Set negative fluid pressures to 0 (avoids tensile instability at the free surface)");
 }
@@ -40,8 +48,13 @@ ProjectionSettings<Dim> projectionSettings(const SchemeSetup<Dim>& setup)
     ps.shifting.speed =
         physics.get<std::string>("Shifting Speed") == "Particle" ? ShiftingSpeed::Particle : ShiftingSpeed::Fastest;
   }
+  const Teuchos::ParameterList& contact = setup.input.sublist("Boundaries").sublist("Wall Contact");
+  ps.wallContact.distance = contact.get<double>("Distance") * setup.particleSpacing;
+  ps.wallContact.restitution = contact.get<double>("Restitution");
   ps.particleSpacing = setup.particleSpacing;
   ps.gradientScale = 1.0 / latticeGradientMoment(setup.kernel, setup.particleSpacing);
+  if (setup.freeSurface && schemeList.get<std::string>("Free Surface Detector") == "Position Divergence")
+    ps.surfaceDivergenceRatio = schemeList.get<double>("Surface Divergence Ratio");
   return ps;
 }
 
@@ -71,12 +84,18 @@ SummaryEntries ProjectionScheme<Dim>::summary() const
   const long mineCapped = shifts.capped;
   Teuchos::reduceAll(comm, Teuchos::REDUCE_MAX, shifts.largest, Teuchos::outArg(largestShift));
   Teuchos::reduceAll(comm, Teuchos::REDUCE_SUM, mineCapped, Teuchos::outArg(capped));
+  long contacts = 0;
+  const long mineContacts = step_.wallContacts();
+  Teuchos::reduceAll(comm, Teuchos::REDUCE_SUM, mineContacts, Teuchos::outArg(contacts));
   const auto& settings = step_.settings();
   return {{"density relaxation", settings.poisson.densityRelaxation},
           {"sweeps", static_cast<long>(sweeps_)},
           {"shifting coefficient", settings.shifting.coefficient},
           {"largest shift / dx", largestShift / settings.particleSpacing},
-          {"capped shifts", capped}};
+          {"capped shifts", capped},
+          {"wall contact distance / dx", settings.wallContact.distance / settings.particleSpacing},
+          {"surface divergence ratio (0: the density detector)", settings.surfaceDivergenceRatio},
+          {"wall contacts (fluid particle-steps)", contacts}};
 }
 
 template ProjectionSettings<2> projectionSettings<2>(const SchemeSetup<2>&);

@@ -5,6 +5,7 @@
 #include <Teuchos_TimeMonitor.hpp>
 
 #include "operators/EddyViscosity.hpp"
+#include "operators/FreeSurface.hpp"
 #include "operators/NeighborLoop.hpp"
 #include "operators/PressureGradient.hpp"
 #include "operators/SummationDensity.hpp"
@@ -62,7 +63,14 @@ void ProjectionStep<Dim>::computeDensity()
   const FieldView rho = particles_.field(fields::density);
   for (int i = 0; i < particles_.numOwned(); ++i)
     if (kind(i) != fluidKind) rho(i) = settings_.poisson.referenceDensity;
-  domain_.updateGhosts({fields::density});
+  if (settings_.surfaceDivergenceRatio <= 0.0) {
+    domain_.updateGhosts({fields::density});
+    return;
+  }
+  const NeighborLoop<Dim> loop(domain_.neighbors(), particles_.field(fields::position), kernel_);
+  markFreeSurface(particles_, loop, settings_.surfaceDivergenceRatio, settings_.gradientScale,
+                  settings_.poisson.referenceDensity);
+  domain_.updateGhosts({fields::density, fields::freeSurface});
 }
 
 template <int Dim>
@@ -166,6 +174,7 @@ StepReport ProjectionStep<Dim>::advance(double dt)
     Teuchos::TimeMonitor t(timer("Nami: corrector and positions"));
     const NeighborLoop<Dim> loop(domain_.neighbors(), particles_.field(fields::position), kernel_);
     applyPressureCorrection(particles_, loop, dt, settings_.gradientScale);
+    wallContacts_ += applyWallContact(particles_, loop, settings_.wallContact);
     movePositions(dt);
   }
   if (shiftParticles(dt)) report.rebuilt = true;

@@ -3,7 +3,7 @@
 // and EISPH; the PressureSolver is the only difference between them.
 //
 //   refreshNeighbours();  computeDensity();  predictVelocity();
-//   solvePressure();      correctVelocity(); movePositions();
+//   solvePressure();      correctVelocity(); wall contact; movePositions();
 //   shiftParticles();     (only with a shifting coefficient)
 #include <memory>
 
@@ -13,6 +13,7 @@
 #include "operators/EddyViscosity.hpp"
 #include "operators/ParticleShifting.hpp"
 #include "operators/PressurePoisson.hpp"
+#include "operators/WallContact.hpp"
 #include "schemes/PressureSolver.hpp"
 #include "schemes/Scheme.hpp"
 
@@ -25,8 +26,11 @@ struct ProjectionSettings {
   double gradientScale = 1.0;       ///< 1 / latticeGradientMoment (see PressureGradient.hpp)
   /// Smagorinsky constant C_s of the SPS eddy viscosity (EddyViscosity.hpp); 0 = laminar only
   double smagorinskyConstant = 0.0;
-  double particleSpacing = 0.0;  ///< dx, the filter width of the eddy viscosity
-  ShiftingSettings shifting;     ///< Fickian particle shifting after each step (ParticleShifting.hpp); A = 0: none
+  double particleSpacing = 0.0;     ///< dx, the filter width of the eddy viscosity
+  ShiftingSettings shifting;        ///< Fickian particle shifting after each step (ParticleShifting.hpp); A = 0: none
+  WallContactSettings wallContact;  ///< fluid kept from running into walls (WallContact.hpp); d = 0: none
+  /// > 0: the free surface is (div r)_i < ratio Dim (FreeSurface.hpp) instead of rho_i < beta rho0
+  double surfaceDivergenceRatio = 0.0;
 };
 
 template <int Dim>
@@ -38,7 +42,8 @@ class ProjectionStep {
   /// Advances positions, velocities and pressure from t^n to t^n + dt.
   StepReport advance(double dt);
 
-  /// Summation density (fluid) and rho0 (boundary) on owned rows and ghosts.
+  /// Summation density (fluid) and rho0 (boundary) on owned rows and ghosts,
+  /// and the free-surface marks when the position divergence detects it.
   void computeDensity();
 
   /// Before the first step (and after a restart): density, and the boundary
@@ -61,6 +66,8 @@ class ProjectionStep {
   double largestEddyViscosity() const { return largestEddyViscosity_; }
   /// The particle shifts of all steps so far on this rank (accumulate(), ParticleShifting.hpp).
   const ShiftReport& shiftTotals() const { return shiftTotals_; }
+  /// Fluid particle-steps on this rank whose velocity the wall contact changed.
+  long wallContacts() const { return wallContacts_; }
 
  private:
   bool turbulent() const { return settings_.smagorinskyConstant > 0.0; }
@@ -78,6 +85,7 @@ class ProjectionStep {
   std::unique_ptr<PressureSolver<Dim>> solver_;
   int seenRebuilds_ = -1;
   double largestEddyViscosity_ = 0.0;
+  long wallContacts_ = 0;
   ShiftReport shiftTotals_;
 };
 

@@ -51,6 +51,17 @@ void declareBoundaryParameters(Teuchos::ParameterList& valid, int dim)
   addNumber(outflow, "Position", 1.0, -1e9, 1e9, "The plane's coordinate on Axis (m)");
   addInteger(outflow, "Side", 1, -1, 1,
              "+1: fluid particles with a coordinate above Position are deleted; -1: those below");
+  auto& contact = addSublist(boundaries, "Wall Contact",
+                             "ISPH and EISPH: a fluid particle closer than Distance to a wall or dummy particle "
+                             "(not an open boundary's buffer) and approaching the wall loses the approaching part "
+                             "of its velocity along the wall's normal, so that fluid the pressure does not stop "
+                             "(splash at P = 0, a fast jet) cannot pass through the wall layers "
+                             "(operators/WallContact.hpp, doc/theory.md)");
+  addNumber(contact, "Distance", 0.75, 0.0, 1.0,
+            "The contact distance in particle spacings; 0 = no contact condition; to close a wall face it must "
+            "exceed 1/sqrt(2) in 3D and 1/2 in 2D (the gaps of the wall lattice), and fluid at rest sits at 1");
+  addNumber(contact, "Restitution", 0.0, 0.0, 1.0,
+            "e: the approaching normal velocity becomes -e times itself (0: stopped, 1: reflected)");
   auto& wall = addSublist(boundaries, "Moving Wall",
                           "A rigid wall moved by a prescribed displacement X(t) along Direction: the wall and dummy "
                           "particles of the scene inside the Region box (e.g. a piston wave maker, a tank's end "

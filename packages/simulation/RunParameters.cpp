@@ -49,6 +49,9 @@ void declareRunParameters(Teuchos::ParameterList& valid, int dim)
             "A particle faster than this times the Reference Velocity is a blow-up");
   addNumber(stability, "Maximum Density Ratio", 1.5, 1.0, inf,
             "A fluid particle denser than this times rho0 is a blow-up (density collapse of the projection)");
+  addNumber(stability, "Lost Fluid Warning", 0.005, 0.0, 1.0,
+            "A run whose fluid particles that left the domain exceed this fraction of the fluid at its start "
+            "warns in the log (once) and in the summary ('fluid lost fraction'); 0 = warn at the first");
   addEnum(stability, "Guard", "Limit", {"Limit", "Warn", "Off"},
           "Limit: an EISPH density relaxation above the long-wave limit (pi h / 2 H)^2 / 4 is lowered to half of "
           "it, and time-step settings outside the region the stability maps found stable are warned about; "

@@ -83,6 +83,7 @@ Simulation<Dim>::Simulation(const Teuchos::RCP<const Teuchos::Comm<int>>& comm, 
   const auto& settings = checked.domain;
   const bool closedBox = checked.closedBox;
   solitaryWave_ = checked.scene.solitaryWave;
+  sceneNotes_ = checked.scene.notes;
   sponge_ = checked.sponge;
   const auto& sceneList = input_.sublist("Scene");
   const auto& schemeList = input_.sublist("Scheme");
@@ -321,12 +322,23 @@ void Simulation<Dim>::timeLoop(std::ostream& log)
         << " m, from t = " << time_ << " s to " << endTime << " s (U_ref " << control.referenceVelocity << " m/s, H "
         << referenceHeight_ << " m)\n";
   if (root)
+    for (const auto& note : sceneNotes_) log << "scene: " << note << "\n";
+  if (root)
     for (const auto& note : guardNotes_) log << "stability guard: " << note << "\n";
 
   const auto t0 = Clock::now();
   const long firstStep = step_;
   const double startTime = time_;
   GlobalId removedSoFar = domain_->counters().removed;
+  {
+    const ConstFieldView kind = std::as_const(*particles_).field(fields::kind);
+    long mine = 0;
+    for (int i = 0; i < particles_->numOwned(); ++i) mine += kind(i) == fluidKind;
+    Teuchos::reduceAll(comm, Teuchos::REDUCE_SUM, mine, Teuchos::outArg(fluidAtStart_));
+    removedAtStart_ = removedSoFar;
+  }
+  const double lostFluidWarning = stability.get<double>("Lost Fluid Warning");
+  bool warnedLostFluid = false;
   GlobalId deletedSoFar = domain_->counters().deleted;
   if (root && deletedSoFar > 0 && !restarted_)
     log << "set-up: " << deletedSoFar
@@ -390,6 +402,15 @@ void Simulation<Dim>::timeLoop(std::ostream& log)
             << " particle(s) left the domain (or were excluded by the scheme) and were removed ("
             << domain_->counters().removed << " in all)\n";
       removedSoFar = domain_->counters().removed;
+      if (!warnedLostFluid && lostFluidFraction() > lostFluidWarning) {
+        warnedLostFluid = true;
+        if (root)
+          log << "warning: step " << step_ << ", t = " << time_ << " s: " << removedSoFar - removedAtStart_
+              << " fluid particles have left the domain, " << 100.0 * lostFluidFraction()
+              << " % of the fluid, above Stability/Lost Fluid Warning (" << 100.0 * lostFluidWarning
+              << " %); the Domain box may be too small for the splash, or fluid passes through a wall "
+                 "(Boundaries/Wall Contact, doc/theory.md)\n";
+      }
     }
     deletedInLastStep_ = domain_->counters().deleted - deletedSoFar;
     deletedSoFar = domain_->counters().deleted;
@@ -601,6 +622,8 @@ RunSummary Simulation<Dim>::summarize(const std::string& status, const std::stri
   s.set("neighbour list bytes per particle", heldAll[2] / n);
   s.set("neighbour-list rebuilds", static_cast<long>(domain_->counters().rebuilds));
   s.set("particles removed", static_cast<long>(domain_->counters().removed));
+  s.set("fluid lost fraction", lostFluidFraction());
+  s.set("lost fluid warning", input_.sublist("Stability").get<double>("Lost Fluid Warning"));
   s.set("particles deleted at the outflow plane", static_cast<long>(domain_->counters().deleted));
   if (movingWall_) {
     s.set("moving wall particles", static_cast<long>(movingWallParticles_));
@@ -655,7 +678,9 @@ void Simulation<Dim>::reportSummary(const RunSummary& summary, std::ostream* log
           << " (the list " << get("neighbour list bytes per particle") << "), pressure solver "
           << get("solver bytes per particle") << " bytes/particle\n";
       out << "  neighbour-list rebuilds " << domain_->counters().rebuilds << ", particles removed (left the domain) "
-          << domain_->counters().removed;
+          << domain_->counters().removed << " (" << 100.0 * get("fluid lost fraction") << " % of the fluid"
+          << (get("fluid lost fraction") > get("lost fluid warning") ? ", above Stability/Lost Fluid Warning" : "")
+          << ")";
       if (domain_->settings().outflow) out << ", deleted at the outflow plane " << domain_->counters().deleted;
       if (domain_->grid().periodicBox().any())
         out << ", wrapped across a periodic face " << domain_->counters().wrapped;

@@ -128,6 +128,17 @@ class Simulation {
   GlobalId nextParticleId_ = 0;  ///< the ID the next particle an open boundary creates gets
   GlobalId deletedInLastStep_ = 0;
   std::vector<std::string> guardNotes_;  ///< the guard's changes and warnings, logged at the start
+  /// Fluid particles at the start of run() and the removed count then: the
+  /// fluid lost fraction is the particles removed since over the first.
+  long fluidAtStart_ = 0;
+  GlobalId removedAtStart_ = 0;
+  double lostFluidFraction() const
+  {
+    return fluidAtStart_ > 0
+               ? static_cast<double>(domain_->counters().removed - removedAtStart_) / static_cast<double>(fluidAtStart_)
+               : 0.0;
+  }
+  std::vector<std::string> sceneNotes_;  ///< where the scene moved a deck corner onto its lattice, logged at the start
 };
 
 }  // namespace nami

@@ -4,3 +4,5 @@ nami_add_unit_test(operators_pressure_poisson SOURCES PressurePoissonTest.cpp DE
 nami_add_unit_test(operators_pressure_gradient SOURCES PressureGradientTest.cpp DEPENDS Nami::simulation RANKS 1 2 3)
 nami_add_unit_test(operators_viscosity SOURCES ViscosityTest.cpp DEPENDS Nami::simulation RANKS 1 2 3)
 nami_add_unit_test(operators_sponge SOURCES SpongeLayerTest.cpp DEPENDS Nami::operators Nami::scene RANKS 1 2 3)
+nami_add_unit_test(operators_wall_contact SOURCES WallContactTest.cpp DEPENDS Nami::simulation RANKS 1 2 3)
+nami_add_unit_test(operators_free_surface SOURCES FreeSurfaceTest.cpp DEPENDS Nami::simulation RANKS 1 2 3)

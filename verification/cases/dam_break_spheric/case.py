@@ -10,8 +10,13 @@ first gauge to rise must be H3, the one nearest the reservoir); the case
 checks the arrival order and swaps them.
 
 Bounds (quick run: EISPH at dx = 0.55/12 to 1 s): P1 impact time within 10 %
-(measured 4.9 %) and the RMS of gauges H2-H4 <= 0.06 H (measured 0.030 H;
-0.086 H before the gauges ignored splash above the water column). At this
+(measured 4.9 % before the wall contact, 8.3 % with it: the onset is a
+precursor of a few particles, the main rise comes at 0.425-0.433 s either
+way), the RMS of gauges H2-H4 <= 0.06 H (measured 0.030 H; 0.086 H before
+the gauges ignored splash above the water column), and the fluid the run
+removed (summary.json's fluid lost fraction) at most 0.5 % of the fluid:
+0 by 1 s and 0.17 % by 2 s with the wall contact and the tank on one
+lattice, 0.9 % by 1 s and 12 % by 2 s before (verification/findings.md). At this
 resolution the impact is resolved by a few particles only; peaks are
 reported, not bounded. H1, between the box and the end wall, is reported on
 its own: the splash over the box lands there as sheets before the bore
@@ -27,7 +32,7 @@ from pathlib import Path
 import numpy as np
 
 from suite import Run
-from suite.readers import series
+from suite.readers import series, summary
 
 TITLE = "SPHERIC test 2: 3D dam break on a box"
 DECK = "../../../inputs/dam_break_3d.xml"
@@ -95,11 +100,12 @@ def metrics(run, out_dir):
     m["gauge_rms"] = float(np.mean(g))
     m["gauge_rms_H1"] = g[0]
     m["gauge_rms_H2_H4"] = float(np.mean(g[1:]))
+    m["fluid_lost_fraction"] = float(summary(out_dir)["fluid lost fraction"])
     return m
 
 
 PRIMARY = "pressure_rms"
-BOUNDS = {"P1_impact_error": 0.10, "gauge_rms_H2_H4": 0.06}
+BOUNDS = {"P1_impact_error": 0.10, "gauge_rms_H2_H4": 0.06, "fluid_lost_fraction": 0.005}
 
 
 COLOURS = {"EISPH": "tab:blue", "ISPH": "tab:red", "WCSPH": "tab:green"}

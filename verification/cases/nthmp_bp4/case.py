@@ -24,8 +24,17 @@ Measured at d/dx = 15 (2 ranks, 2026-12-15): EISPH profile errors 11.8, 12.2,
 the run-up tongue follow the laboratory's (figure); what the metric counts
 most is the surface's particle noise and the splash above it (single
 particles read as surface), and at t/tau = 25 the bore's front on the dry
-beach. EISPH's four are recorded as known defects until a finer run or a
+beach. EISPH's four were recorded as known defects until a finer run or a
 smoother surface reading says which part is the scheme's.
+
+With the wall contact (Boundaries/Wall Contact = 0.75 dx, the default since
+2026-12-16; doc/theory.md) the same EISPH run gives 11.6, 13.3, 18.2 and
+9.5 % (without it, on the same binary: 11.8, 12.2, 16.9, 10.1 %): t/tau = 30
+is bounded from then on, the other three stay known defects. The run-up
+falls from R/d = 0.431 to 0.359, beside ISPH's 0.366 without the contact;
+the contact changed 38,344 of the run's 4.1e7 fluid particle-steps, at the
+run-up tongue, and removes the approach to the bed inelastically (e = 0).
+The benchmark data hold no measured run-up to say which is right.
 """
 from pathlib import Path
 
@@ -98,7 +107,7 @@ def metrics(run, out_dir):
 
 PRIMARY = "profile_error"
 BOUNDS = {f"profile_{T}": 0.10 for T in TIMES}
-KNOWN_DEFECTS = {f"profile_{T}": (0.10, "EISPH") for T in TIMES}
+KNOWN_DEFECTS = {f"profile_{T}": (0.10, "EISPH") for T in TIMES if T != 30}
 
 
 def figures(rows, fig_dir):

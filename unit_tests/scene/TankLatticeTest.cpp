@@ -1,0 +1,103 @@
+// A Tank scene is one lattice: with a tank, a water column and an obstacle
+// whose extents are not whole numbers of spacings, every particle sits on a
+// site lower + (k + 1/2) dx of the tank's lattice (to rounding), no two share
+// a site, the fluid lies inside the tank's inner box as placed on the lattice
+// (its corners moved to the nearest plane lower + n dx), and every site of the
+// walls around that box, `layers` deep and up to the rim, holds a wall or
+// dummy particle: the walls are closed at every edge and corner. (Boxes
+// rounded each on its own lattice left a seam at the corners, through which
+// fluid leaked.) Built at 1, 2 and 3 ranks.
+#include <array>
+#include <cmath>
+#include <functional>
+#include <map>
+#include <set>
+
+#include <Teuchos_DefaultComm.hpp>
+#include <Teuchos_UnitTestHarness.hpp>
+
+#include "SceneTestSupport.hpp"
+
+namespace {
+using namespace nami;
+using testing::numbers;
+
+constexpr double dx = 0.05;
+
+template <int Dim>
+Teuchos::Array<double> corner(double x, double y, double z)
+{
+  return Dim == 2 ? numbers({x, z}) : numbers({x, y, z});
+}
+
+template <int Dim>
+void checkTankIsOneLattice(Teuchos::FancyOStream& out, bool& success)
+{
+  Teuchos::ParameterList scene("Scene");
+  scene.set("Particle Spacing", dx);
+  scene.sublist("Tank").set("Inner Upper Corner", corner<Dim>(0.53, 0.37, 0.3));  // 10.6 x 7.4 x 6 spacings
+  scene.sublist("Water Column").set("Lower Corner", corner<Dim>(0.31, 0.0, 0.0));
+  scene.sublist("Water Column").set("Upper Corner", corner<Dim>(0.53, 0.37, 0.21));
+  auto& obstacle = scene.sublist("Obstacle");
+  obstacle.set("Enabled", true);
+  obstacle.set("Lower Corner", corner<Dim>(0.06, 0.11, 0.0));
+  obstacle.set("Upper Corner", corner<Dim>(0.17, 0.26, 0.13));
+  const auto particles = testing::buildTestScene<Dim>(Teuchos::DefaultComm<int>::getComm(), scene);
+  const auto all = testing::gatherScene(*particles);
+  constexpr int up = Dim - 1;
+  const double given[3] = {0.53, 0.37, 0.3};
+  int n[Dim];  // the inner box in whole spacings, as placed on the lattice
+  for (int a = 0; a < Dim; ++a) n[a] = static_cast<int>(std::lround(given[a == up ? 2 : a] / dx));
+  const int layers = 3;  // ceil(support / dx), support 2h = 3 dx
+
+  std::map<std::array<int, Dim>, double> sites;  // site -> kind
+  double offLattice = 0.0;
+  int shared = 0, fluidOutside = 0;
+  for (const auto& row : all.rows) {
+    std::array<int, Dim> k;
+    for (int a = 0; a < Dim; ++a) {
+      const double s = row.x[a] / dx - 0.5;
+      k[a] = static_cast<int>(std::lround(s));
+      offLattice = std::max(offLattice, std::abs(s - k[a]));
+    }
+    shared += !sites.emplace(k, row.kind).second;
+    if (row.kind == static_cast<double>(ParticleKind::Fluid))
+      for (int a = 0; a < Dim; ++a) fluidOutside += k[a] < 0 || k[a] >= n[a];
+  }
+  // Every site of the walls: outside the inner box, within `layers` of it, below the rim.
+  int wallSites = 0, missing = 0;
+  std::array<int, Dim> k;
+  std::function<void(int)> visit = [&](int a) {
+    if (a == Dim) {
+      bool inside = true;
+      for (int b = 0; b < Dim; ++b) inside = inside && k[b] >= 0 && k[b] < n[b];
+      if (inside) return;
+      ++wallSites;
+      const auto it = sites.find(k);
+      missing += it == sites.end() || it->second == static_cast<double>(ParticleKind::Fluid);
+      return;
+    }
+    const int last = a == up ? n[a] - 1 : n[a] + layers - 1;
+    for (k[a] = -layers; k[a] <= last; ++k[a]) visit(a + 1);
+  };
+  visit(0);
+  out << Dim << "D: " << all.rows.size() << " particles, largest distance from a lattice site " << offLattice
+      << " dx, shared sites " << shared << ", fluid outside the inner box " << fluidOutside << ", wall sites "
+      << wallSites << " of which empty " << missing << "\n";
+  TEST_COMPARE(offLattice, <=, 1e-9);
+  TEST_EQUALITY(shared, 0);
+  TEST_EQUALITY(fluidOutside, 0);
+  TEST_COMPARE(wallSites, >, 0);
+  TEST_EQUALITY(missing, 0);
+}
+
+TEUCHOS_UNIT_TEST(TankLattice, OneLatticeAndClosedWalls2D)
+{
+  checkTankIsOneLattice<2>(out, success);
+}
+TEUCHOS_UNIT_TEST(TankLattice, OneLatticeAndClosedWalls3D)
+{
+  checkTankIsOneLattice<3>(out, success);
+}
+
+}  // namespace
