@@ -26,12 +26,13 @@ long markFreeSurface(ParticleSet<Dim>& particles, const NeighborLoop<Dim>& loop,
   particles.addField(fields::freeSurface);
   const ConstFieldView mass = std::as_const(particles).field(fields::mass);
   const ConstFieldView kind = std::as_const(particles).field(fields::kind);
+  const ConstFieldView rho = std::as_const(particles).field(fields::density);
   const FieldView surface = particles.field(fields::freeSurface);
   const double fluid = static_cast<double>(ParticleKind::Fluid);
   const double threshold = ratio * Dim, factor = scale / referenceDensity;
   long marked = 0;
   for (int i = 0; i < particles.numOwned(); ++i) {
-    const bool on = kind(i) == fluid && divergenceAt(loop, mass, i, factor) < threshold;
+    const bool on = kind(i) == fluid && rho(i) < referenceDensity && divergenceAt(loop, mass, i, factor) < threshold;
     surface(i) = on ? 1.0 : 0.0;
     marked += on;
   }

@@ -25,8 +25,12 @@
 namespace nami {
 
 /// Sets fields::freeSurface on the owned rows (added if absent): 1 on the
-/// fluid particles with (div r)_i < ratio Dim, 0 on every other. Needs
-/// mass on ghosts. Returns the number of owned particles marked.
+/// fluid particles with (div r)_i < ratio Dim and rho_i < rho0, 0 on every
+/// other. A compressed particle is never surface: with P = 0 at the tip of a
+/// bore running along the floor, nothing would stop its compression (the
+/// divergence alone let the Lobovsky front collapse to 1.5 rho0 by t = 0.27
+/// s). Needs mass on ghosts and the owned rows' density. Returns the number
+/// of owned particles marked.
 template <int Dim>
 long markFreeSurface(ParticleSet<Dim>& particles, const NeighborLoop<Dim>& loop, double ratio, double scale,
                      double referenceDensity);
