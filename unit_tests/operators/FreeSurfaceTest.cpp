@@ -29,32 +29,6 @@ using namespace nami::testing;
 
 constexpr double rho0 = 1000.0, ratio = 0.75;
 
-/// A Block [0, 1]^(Dim-1) x [0, height] with free surfaces all round.
-template <int Dim>
-std::unique_ptr<Simulation<Dim>> makeBlock(double dx, double height, double amplitude)
-{
-  Teuchos::ParameterList input("Nami");
-  input.set("Dimension", Dim);
-  input.sublist("Scheme").set("Name", std::string("None"));
-  auto& scene = input.sublist("Scene");
-  scene.set("Type", std::string("Block"));
-  scene.set("Particle Spacing", dx);
-  scene.set("Reference Density", rho0);
-  Teuchos::Array<double> upper(Dim, 1.0);
-  upper[Dim - 1] = height;
-  scene.sublist("Block").set("Lower Corner", Teuchos::Array<double>(Dim, 0.0));
-  scene.sublist("Block").set("Upper Corner", upper);
-  scene.sublist("Perturbation").set("Amplitude", amplitude);
-  input.sublist("Domain").set("Lower Corner", Teuchos::Array<double>(Dim, -0.2));
-  input.sublist("Domain").set("Upper Corner", Teuchos::Array<double>(Dim, 1.2));
-  validateRunInput(input);
-  auto sim = std::make_unique<Simulation<Dim>>(Teuchos::DefaultComm<int>::getComm(), input);
-  sim->particles().addField(fields::density);
-  computeSummationDensity(sim->particles(), sim->domain().neighbors(), sim->kernel());
-  sim->domain().updateGhosts({fields::density});
-  return sim;
-}
-
 /// Distance of local particle i from the nearest face of [0, 1]^(Dim-1) x [0, height].
 template <int Dim>
 double depth(const ParticleSet<Dim>& particles, int i, double height)
@@ -73,7 +47,7 @@ struct Counts {
 template <int Dim>
 Counts detect(double dx, double height, double amplitude)
 {
-  auto sim = makeBlock<Dim>(dx, height, amplitude);
+  auto sim = makeLatticeBlock<Dim>(Teuchos::DefaultComm<int>::getComm(), dx, rho0, false, amplitude, height);
   auto& particles = sim->particles();
   const double scale = 1.0 / latticeGradientMoment(sim->kernel(), dx);
   const NeighborLoop<Dim> loop(sim->domain().neighbors(), std::as_const(particles).field(fields::position),

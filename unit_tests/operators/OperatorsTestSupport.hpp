@@ -37,14 +37,15 @@ namespace nami::testing {
 
 using CommPtr = Teuchos::RCP<const Teuchos::Comm<int>>;
 
-/// A Block scene (no scheme) of spacing dx filling the unit box, with free
-/// surfaces all round (the domain a little larger) or periodic on every
-/// axis, the lattice perturbed by `amplitude` dx (Scene/Perturbation);
-/// velocity, pressure and density fields added (zero), and the summation
-/// density formed on owned rows and ghosts.
+/// A Block scene (no scheme) of spacing dx filling the unit box (up to
+/// `height` on the last axis), with free surfaces all round (the domain a
+/// little larger) or periodic on every axis, the lattice perturbed by
+/// `amplitude` dx (Scene/Perturbation); velocity, pressure and density
+/// fields added (zero), and the summation density formed on owned rows and
+/// ghosts.
 template <int Dim>
 std::unique_ptr<Simulation<Dim>> makeLatticeBlock(const CommPtr& comm, double dx, double rho0, bool periodic = false,
-                                                  double amplitude = 0.0)
+                                                  double amplitude = 0.0, double height = 1.0)
 {
   Teuchos::ParameterList input("Nami");
   input.set("Dimension", Dim);
@@ -54,7 +55,9 @@ std::unique_ptr<Simulation<Dim>> makeLatticeBlock(const CommPtr& comm, double dx
   scene.set("Particle Spacing", dx);
   scene.set("Reference Density", rho0);
   scene.sublist("Block").set("Lower Corner", Teuchos::Array<double>(Dim, 0.0));
-  scene.sublist("Block").set("Upper Corner", Teuchos::Array<double>(Dim, 1.0));
+  Teuchos::Array<double> upper(Dim, 1.0);
+  upper[Dim - 1] = height;
+  scene.sublist("Block").set("Upper Corner", upper);
   scene.sublist("Perturbation").set("Amplitude", amplitude);
   auto& domain = input.sublist("Domain");
   domain.set("Lower Corner", Teuchos::Array<double>(Dim, periodic ? 0.0 : -0.2));
