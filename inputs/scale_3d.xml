@@ -6,9 +6,10 @@
        0.0025115 about 4.89e7               0.00248   about 5.07e7
      At 5e7 particles on 2 ranks it needs about 18 GB (measured peaks in
      doc/performance.md); the run refuses to start where the memory
-     estimate does not fit the node. The decomposition is RCB
-     (Zoltan2, distributed): METIS partitions the whole cell graph on rank 0,
-     which at this size costs minutes and gigabytes there.
+     estimate does not fit the node. The decomposition is the default
+     bisection, computed on all ranks together with nothing sized by the
+     grid; METIS would partition the whole cell graph on rank 0, which at
+     this size costs minutes and gigabytes there.
        mpirun -np 2 build/drivers/nami inputs/scale_3d.xml
      (another size: the driver's set option, Scene/Particle Spacing=0.0102) -->
 <ParameterList name="Nami">
@@ -40,9 +41,6 @@
   <ParameterList name="Domain">
     <Parameter name="Lower Corner" type="Array(double)" value="{-0.2, -0.2, -0.2}"/>
     <Parameter name="Upper Corner" type="Array(double)" value="{3.42, 1.2, 1.6}"/>
-  </ParameterList>
-  <ParameterList name="Partition">
-    <Parameter name="Method" type="string" value="RCB"/>
   </ParameterList>
   <ParameterList name="Probes">
     <Parameter name="Reference Height" type="double" value="0.55"/>

@@ -6,7 +6,6 @@
 #include <Teuchos_CommHelpers.hpp>
 #include <Teuchos_TimeMonitor.hpp>
 
-#include "core/RawMpi.hpp"
 #include "neighbors/RedistributionPlanner.hpp"
 
 namespace nami {
@@ -23,18 +22,20 @@ template <int Dim>
 void ParticleDomain<Dim>::repartition()
 {
   Teuchos::TimeMonitor timer(*Teuchos::TimeMonitor::getNewTimer("Nami: repartition"));
-  // Global work per cell, the partitioner's vertex weights.
-  std::vector<double> weights(grid_.numCells(), 0.0);
+  // This rank's work by cell. Owned particles are sorted by cell after a
+  // rebuild, so merging neighbours in the list leaves about one load a cell.
+  std::vector<CellLoad<Dim>> loads;
   const ConstFieldView x = particles_.field(fields::position);
   const ConstFieldView kind = particles_.field(fields::kind);
   for (int i = 0; i < particles_.numOwned(); ++i) {
     Point<Dim> p;
     for (int a = 0; a < Dim; ++a) p[a] = x(i, a);
-    if (grid_.contains(p)) weights[grid_.idOf(grid_.cellOf(p))] += work(i, kind);
+    if (!grid_.contains(p)) continue;
+    const auto cell = grid_.cellOf(p);
+    if (loads.empty() || loads.back().cell != cell) loads.push_back({cell, 0.0});
+    loads.back().work += work(i, kind);
   }
-  MPI_Allreduce(MPI_IN_PLACE, weights.data(), static_cast<int>(weights.size()), MPI_DOUBLE, MPI_SUM,
-                rawMpiComm(*particles_.comm()));
-  owner_ = partitionCells(settings_.method, grid_, weights, particles_.comm());
+  owner_ = partitionCells(settings_.method, grid_, loads, particles_.comm());
   ++counters_.repartitions;
 }
 
@@ -85,14 +86,24 @@ void ParticleDomain<Dim>::rebuild(std::vector<GlobalId> discard)
   wrapPositions();
   lastRemoved_.clear();
   lastDeleted_.clear();
-  if (owner_.empty()) repartition();
+  const bool first = owner_.empty();
+  if (first) repartition();
   discard.insert(discard.end(), pending_.begin(), pending_.end());
   pending_.clear();
   std::sort(discard.begin(), discard.end());
   migrate(discard);
-  if (particles_.comm()->getSize() > 1 && imbalance() > settings_.imbalanceThreshold) {
-    repartition();
-    migrate();
+  if (particles_.comm()->getSize() > 1) {
+    // Hysteresis: against the balance the last partition reached, so that a
+    // partition that cannot come within the threshold (cells too coarse for
+    // the ranks) is not redone at every rebuild.
+    const double now = imbalance();
+    if (first) {
+      achieved_ = now;
+    } else if (now > settings_.imbalanceThreshold * std::max(1.0, achieved_)) {
+      repartition();
+      migrate();
+      achieved_ = imbalance();
+    }
   }
   {
     Teuchos::TimeMonitor timer(*Teuchos::TimeMonitor::getNewTimer("Nami: rebuild: neighbour list"));

@@ -32,8 +32,10 @@ struct DomainSettings {
   double support = 0.0;              ///< kernel support radius
   double skin = 0.0;                 ///< extra search distance (absolute length)
   NeighborStorage neighborStorage = NeighborStorage::Compact;
-  PartitionMethod method = PartitionMethod::Metis;
-  double imbalanceThreshold = 1.1;  ///< repartition when max/mean owned work exceeds it
+  PartitionMethod method = PartitionMethod::Bisection;
+  /// Repartition when max/mean owned work exceeds it times the imbalance the
+  /// last partition reached (when that is above 1).
+  double imbalanceThreshold = 1.1;
   /// Work of a wall or dummy particle relative to a fluid one, in the partition's
   /// cell weights and in imbalance(); 1 balances particle counts.
   double boundaryWeight = 1.0;
@@ -72,7 +74,7 @@ class ParticleDomain {
 
   const NeighborList<Dim>& neighbors() const { return list_; }
   const CellGrid<Dim>& grid() const { return grid_; }
-  const std::vector<int>& cellOwner() const { return owner_; }
+  const CellOwnership<Dim>& ownership() const { return owner_; }
   const DomainSettings<Dim>& settings() const { return settings_; }
   const RebuildCounters& counters() const { return counters_; }
   /// IDs this rank removed at the last rebuild (left the domain box).
@@ -82,7 +84,7 @@ class ParticleDomain {
   /// max/mean of owned work over ranks (collective): particles weighted by kind.
   double imbalance() const;
   /// The rank that owns the cell holding p (p inside the domain box).
-  int ownerOf(const Point<Dim>& p) const { return owner_[grid_.idOf(grid_.cellOf(p))]; }
+  int ownerOf(const Point<Dim>& p) const { return owner_.ownerOf(grid_.cellOf(p)); }
 
  private:
   void repartition();
@@ -93,13 +95,14 @@ class ParticleDomain {
   ParticleSet<Dim>& particles_;
   DomainSettings<Dim> settings_;
   CellGrid<Dim> grid_;
-  std::vector<int> owner_;
+  CellOwnership<Dim> owner_;
   NeighborList<Dim> list_;
   std::vector<double> positionsAtRebuild_;
   std::vector<GlobalId> lastRemoved_;
   std::vector<GlobalId> lastDeleted_;
   std::vector<GlobalId> pending_;  ///< discardAtNextRebuild()'s
   RebuildCounters counters_;
+  double achieved_ = 1.0;  ///< imbalance() right after the last partition
 };
 
 }  // namespace nami

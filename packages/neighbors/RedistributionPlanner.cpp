@@ -42,7 +42,7 @@ std::vector<Record> exchangeRecords(const std::vector<std::vector<Record>>& outg
 
 template <int Dim>
 RedistributionResult<Dim> planRedistribution(const ParticleSet<Dim>& particles, const CellGrid<Dim>& grid,
-                                             const std::vector<int>& cellOwner,
+                                             const CellOwnership<Dim>& cellOwner,
                                              const std::optional<OutflowPlane>& outflow,
                                              const std::vector<GlobalId>& discard)
 {
@@ -73,12 +73,12 @@ RedistributionResult<Dim> planRedistribution(const ParticleSet<Dim>& particles, 
       continue;
     }
     const auto cell = grid.cellOf(p);
-    const int owner = cellOwner[grid.idOf(cell)];
+    const int owner = cellOwner.ownerOf(cell);
     const Record record{particles.id(i), grid.mortonKey(cell), owner, me};
     outgoing[owner].push_back(record);
     ghostRanks.clear();
     grid.forEachNeighborCell(cell, [&](const auto& n) {
-      const int r = cellOwner[grid.idOf(n)];
+      const int r = cellOwner.ownerOf(n);
       if (r != owner && std::find(ghostRanks.begin(), ghostRanks.end(), r) == ghostRanks.end()) ghostRanks.push_back(r);
     });
     for (int r : ghostRanks) outgoing[r].push_back(record);
@@ -106,10 +106,10 @@ RedistributionResult<Dim> planRedistribution(const ParticleSet<Dim>& particles, 
 }
 
 template RedistributionResult<2> planRedistribution<2>(const ParticleSet<2>&, const CellGrid<2>&,
-                                                       const std::vector<int>&, const std::optional<OutflowPlane>&,
+                                                       const CellOwnership<2>&, const std::optional<OutflowPlane>&,
                                                        const std::vector<GlobalId>&);
 template RedistributionResult<3> planRedistribution<3>(const ParticleSet<3>&, const CellGrid<3>&,
-                                                       const std::vector<int>&, const std::optional<OutflowPlane>&,
+                                                       const CellOwnership<3>&, const std::optional<OutflowPlane>&,
                                                        const std::vector<GlobalId>&);
 
 }  // namespace nami

@@ -11,6 +11,7 @@
 #include "core/ParticleSet.hpp"
 #include "core/Redistribution.hpp"
 #include "neighbors/OutflowPlane.hpp"
+#include "partition/CellOwnership.hpp"
 
 namespace nami {
 
@@ -29,7 +30,7 @@ struct RedistributionResult {
 /// particles whose IDs are in `discard` (sorted) are dropped.
 template <int Dim>
 RedistributionResult<Dim> planRedistribution(const ParticleSet<Dim>& particles, const CellGrid<Dim>& grid,
-                                             const std::vector<int>& cellOwner,
+                                             const CellOwnership<Dim>& cellOwner,
                                              const std::optional<OutflowPlane>& outflow = std::nullopt,
                                              const std::vector<GlobalId>& discard = {});
 

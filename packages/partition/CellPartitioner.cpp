@@ -1,18 +1,20 @@
 #include "partition/CellPartitioner.hpp"
 
-#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 #include <Teuchos_Comm.hpp>
+#include <Teuchos_CommHelpers.hpp>
 
+#include "core/RawMpi.hpp"
 #include "partition/detail/Backends.hpp"
 
 namespace nami {
 
 const std::vector<std::string>& partitionMethodNames()
 {
-  static const std::vector<std::string> names{"METIS", "RCB"};
+  static const std::vector<std::string> names{"Bisection", "METIS", "RCB"};
   return names;
 }
 
@@ -21,7 +23,7 @@ PartitionMethod partitionMethodFromName(const std::string& name)
   const auto& names = partitionMethodNames();
   for (std::size_t i = 0; i < names.size(); ++i)
     if (names[i] == name) return static_cast<PartitionMethod>(i);
-  throw std::invalid_argument("unknown partition method \"" + name + "\"; accepted: \"METIS\", \"RCB\"");
+  throw std::invalid_argument("unknown partition method \"" + name + "\"; accepted: \"Bisection\", \"METIS\", \"RCB\"");
 }
 
 const std::string& partitionMethodName(PartitionMethod method)
@@ -29,60 +31,63 @@ const std::string& partitionMethodName(PartitionMethod method)
   return partitionMethodNames().at(static_cast<std::size_t>(method));
 }
 
+namespace {
 template <int Dim>
-std::vector<int> partitionCells(PartitionMethod method, const CellGrid<Dim>& grid,
-                                const std::vector<double>& cellWeights,
-                                const Teuchos::RCP<const Teuchos::Comm<int>>& comm)
+bool validLoad(const CellGrid<Dim>& grid, const CellLoad<Dim>& load)
 {
-  if (static_cast<CellId>(cellWeights.size()) != grid.numCells())
-    throw std::invalid_argument("partitionCells: " + std::to_string(cellWeights.size()) + " weights for " +
-                                std::to_string(grid.numCells()) + " cells");
+  for (int a = 0; a < Dim; ++a)
+    if (load.cell[a] < 0 || load.cell[a] >= grid.shape()[a]) return false;
+  return load.work >= 0.0 && std::isfinite(load.work);
+}
+
+// The work of every cell of the grid, summed over ranks: the tables' input.
+template <int Dim>
+std::vector<double> cellWeights(const CellGrid<Dim>& grid, const std::vector<CellLoad<Dim>>& loads,
+                                const Teuchos::Comm<int>& comm)
+{
+  std::vector<double> weights(grid.numCells(), 0.0);
+  for (const CellLoad<Dim>& load : loads) weights[grid.idOf(load.cell)] += load.work;
+  MPI_Allreduce(MPI_IN_PLACE, weights.data(), static_cast<int>(weights.size()), MPI_DOUBLE, MPI_SUM, rawMpiComm(comm));
+  return weights;
+}
+}  // namespace
+
+template <int Dim>
+CellOwnership<Dim> partitionCells(PartitionMethod method, const CellGrid<Dim>& grid,
+                                  const std::vector<CellLoad<Dim>>& loads,
+                                  const Teuchos::RCP<const Teuchos::Comm<int>>& comm)
+{
+  int bad = 0, anyBad = 0;
+  for (const CellLoad<Dim>& load : loads) bad = bad || !validLoad(grid, load);
+  Teuchos::reduceAll(*comm, Teuchos::REDUCE_MAX, bad, Teuchos::outArg(anyBad));
+  if (anyBad)
+    throw std::invalid_argument(
+        "partitionCells: a cell load lies outside the grid or has a work that is negative "
+        "or not finite");
+  if (comm->getSize() == 1) return CellOwnership<Dim>::single(0);
+  if (method == PartitionMethod::Bisection) return detail::bisectCells(grid, loads, comm);
+
   if (grid.numCells() < comm->getSize())
     throw std::invalid_argument("partitionCells: " + std::to_string(grid.numCells()) + " cells for " +
-                                std::to_string(comm->getSize()) + " ranks; every rank needs at least one cell");
+                                std::to_string(comm->getSize()) + " ranks; " + partitionMethodName(method) +
+                                " gives every rank at least one cell");
+  if (grid.numCells() > std::numeric_limits<int>::max())
+    throw std::invalid_argument("partitionCells: " + std::to_string(grid.numCells()) + " cells; " +
+                                partitionMethodName(method) + " tables at most 2^31 - 1 (use \"Bisection\")");
+  std::vector<double> weights = cellWeights(grid, loads, *comm);
   double total = 0.0;
-  for (double w : cellWeights) {
-    if (!(w >= 0.0 && std::isfinite(w)))
-      throw std::invalid_argument("partitionCells: cell weights must be finite and >= 0");
-    total += w;
-  }
-  if (comm->getSize() == 1) return std::vector<int>(cellWeights.size(), 0);
-
+  for (double w : weights) total += w;
   // Both libraries need a positive total weight. With no particles at all any
   // split works; unit weights give every rank an equal share of the domain.
-  const std::vector<double> unitWeights(total > 0.0 ? 0 : cellWeights.size(), 1.0);
-  const std::vector<double>& weights = total > 0.0 ? cellWeights : unitWeights;
-  switch (method) {
-    case PartitionMethod::Metis:
-      return detail::metisPartitionCells(grid, weights, comm);
-    case PartitionMethod::Rcb:
-      return detail::rcbPartitionCells(grid, weights, comm);
-  }
-  throw std::invalid_argument("partitionCells: unknown partition method");
+  if (!(total > 0.0)) weights.assign(weights.size(), 1.0);
+  std::vector<int> owner = method == PartitionMethod::Metis ? detail::metisPartitionCells(grid, weights, comm)
+                                                            : detail::rcbPartitionCells(grid, weights, comm);
+  return CellOwnership<Dim>::table(grid, std::move(owner));
 }
 
-double imbalance(const std::vector<int>& owner, const std::vector<double>& cellWeights, int numRanks)
-{
-  if (owner.size() != cellWeights.size())
-    throw std::invalid_argument("imbalance: " + std::to_string(owner.size()) + " owners for " +
-                                std::to_string(cellWeights.size()) + " weights");
-  if (numRanks < 1) throw std::invalid_argument("imbalance: number of ranks must be >= 1");
-  std::vector<double> load(numRanks, 0.0);
-  for (std::size_t c = 0; c < owner.size(); ++c) {
-    if (owner[c] < 0 || owner[c] >= numRanks)
-      throw std::invalid_argument("imbalance: owner " + std::to_string(owner[c]) + " outside [0, " +
-                                  std::to_string(numRanks) + ")");
-    load[owner[c]] += cellWeights[c];
-  }
-  double total = 0.0;
-  for (double l : load) total += l;
-  if (total == 0.0) return 1.0;  // nothing to balance
-  return *std::max_element(load.begin(), load.end()) / (total / numRanks);
-}
-
-template std::vector<int> partitionCells<2>(PartitionMethod, const CellGrid<2>&, const std::vector<double>&,
+template CellOwnership<2> partitionCells<2>(PartitionMethod, const CellGrid<2>&, const std::vector<CellLoad<2>>&,
                                             const Teuchos::RCP<const Teuchos::Comm<int>>&);
-template std::vector<int> partitionCells<3>(PartitionMethod, const CellGrid<3>&, const std::vector<double>&,
+template CellOwnership<3> partitionCells<3>(PartitionMethod, const CellGrid<3>&, const std::vector<CellLoad<3>>&,
                                             const Teuchos::RCP<const Teuchos::Comm<int>>&);
 
 }  // namespace nami

@@ -214,7 +214,12 @@ std::size_t IsphSolver<Dim>::bytes() const
   const std::size_t columns = tpetra::localNumElements(*t.system.matrix()->getColMap());
   const std::size_t ghosts = columns - rows;
   const std::size_t halo = columns + (krylov + 4) * ghosts;
-  return matrix + krylov * rows * sizeof(double) + halo * sizeof(double) + preconditioner;
+  // With ghost columns the matrix has a column map of its own, a global ID
+  // per column, and an Import: a local ID per ghost received, a local ID and
+  // a rank per row sent (about as many rows as ghosts).
+  const std::size_t columnMap =
+      ghosts > 0 ? columns * sizeof(GlobalId) + ghosts * (sizeof(LocalIndex) + sizeof(LocalIndex) + sizeof(int)) : 0;
+  return matrix + krylov * rows * sizeof(double) + halo * sizeof(double) + columnMap + preconditioner;
 }
 
 template <int Dim>

@@ -585,6 +585,14 @@ RunSummary Simulation<Dim>::summarize(const std::string& status, const std::stri
   const double n = static_cast<double>(particles_->numGlobal());
   const long steps = std::max<long>(totals_.steps, 1);
   const auto& timeList = input_.sublist("Time");
+  // The decomposition at the end: owned fluid and ghosts on the busiest rank against the mean.
+  const ConstFieldView kind = particles_->field(fields::kind);
+  double perRank[2] = {0.0, static_cast<double>(particles_->numGhosts())};
+  for (int i = 0; i < particles_->numOwned(); ++i) perRank[0] += kind(i) == static_cast<double>(ParticleKind::Fluid);
+  double rankMax[2] = {0.0, 0.0}, rankSum[2] = {0.0, 0.0};
+  Teuchos::reduceAll(comm, Teuchos::REDUCE_MAX, 2, perRank, rankMax);
+  Teuchos::reduceAll(comm, Teuchos::REDUCE_SUM, 2, perRank, rankSum);
+  const double workImbalance = domain_->imbalance();
 
   RunSummary s;
   s.set("status", status);
@@ -621,6 +629,12 @@ RunSummary Simulation<Dim>::summarize(const std::string& status, const std::stri
   s.set("solver bytes per particle", heldAll[1] / n);
   s.set("neighbour list bytes per particle", heldAll[2] / n);
   s.set("neighbour-list rebuilds", static_cast<long>(domain_->counters().rebuilds));
+  s.set("partition method", input_.sublist("Partition").get<std::string>("Method"));
+  s.set("repartitions", static_cast<long>(domain_->counters().repartitions));
+  s.set("work imbalance", workImbalance);
+  s.set("fluid imbalance", rankSum[0] > 0.0 ? rankMax[0] * comm.getSize() / rankSum[0] : 1.0);
+  s.set("largest ghosts on a rank", static_cast<long>(rankMax[1]));
+  s.set("ghosts per owned particle", rankSum[1] / n);
   s.set("particles removed", static_cast<long>(domain_->counters().removed));
   s.set("fluid lost fraction", lostFluidFraction());
   s.set("lost fluid warning", input_.sublist("Stability").get<double>("Lost Fluid Warning"));
@@ -677,6 +691,11 @@ void Simulation<Dim>::reportSummary(const RunSummary& summary, std::ostream* log
           << " by the end of the set-up; held: fields and neighbour list " << get("held bytes per particle")
           << " (the list " << get("neighbour list bytes per particle") << "), pressure solver "
           << get("solver bytes per particle") << " bytes/particle\n";
+      if (comm.getSize() > 1)
+        out << "  decomposition: " << input_.sublist("Partition").get<std::string>("Method") << ", "
+            << domain_->counters().repartitions << " partition(s); at the end, work max/mean " << get("work imbalance")
+            << ", owned fluid max/mean " << get("fluid imbalance") << ", ghosts " << get("ghosts per owned particle")
+            << " per owned particle (at most " << get("largest ghosts on a rank") << " on a rank)\n";
       out << "  neighbour-list rebuilds " << domain_->counters().rebuilds << ", particles removed (left the domain) "
           << domain_->counters().removed << " (" << 100.0 * get("fluid lost fraction") << " % of the fluid"
           << (get("fluid lost fraction") > get("lost fluid warning") ? ", above Stability/Lost Fluid Warning" : "")

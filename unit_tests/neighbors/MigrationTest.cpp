@@ -64,7 +64,7 @@ void checkMigration(PartitionMethod method, Teuchos::FancyOStream& out, bool& su
     if (tag(i) != 0.5 * static_cast<double>(id)) ++wrongTag;
     Point<Dim> p;
     for (int a = 0; a < Dim; ++a) p[a] = x(i, a);
-    if (domain.cellOwner()[domain.grid().idOf(domain.grid().cellOf(p))] != comm->getRank()) ++wrongOwner;
+    if (domain.ownership().ownerOf(domain.grid().cellOf(p)) != comm->getRank()) ++wrongOwner;
   }
   Teuchos::reduceAll(*comm, Teuchos::REDUCE_SUM, static_cast<int>(total), seen.data(), seenAll.data());
   int duplicates = 0, missing = 0;
@@ -88,6 +88,14 @@ void checkMigration(PartitionMethod method, Teuchos::FancyOStream& out, bool& su
 }
 }  // namespace
 
+TEUCHOS_UNIT_TEST(Migration, RandomDisplacementsBisection2D)
+{
+  checkMigration<2>(PartitionMethod::Bisection, out, success);
+}
+TEUCHOS_UNIT_TEST(Migration, RandomDisplacementsBisection3D)
+{
+  checkMigration<3>(PartitionMethod::Bisection, out, success);
+}
 TEUCHOS_UNIT_TEST(Migration, RandomDisplacementsMetis2D)
 {
   checkMigration<2>(PartitionMethod::Metis, out, success);
@@ -108,6 +116,9 @@ TEUCHOS_UNIT_TEST(Migration, RandomDisplacementsRcb3D)
 namespace {
 // Crowding every particle into one corner unbalances the ranks; the rebuild
 // measures max/mean owned particles and repartitions past the threshold.
+// The corner is 0.5 wide: in 3D that is 4^3 cells, of which the 8 ranks need
+// several each for a partition by cells to come within the threshold (at
+// 0.3, 3^3 cells of up to 729 particles, no split of 27 cells is balanced).
 template <int Dim>
 void checkRepartitionOnImbalance(Teuchos::FancyOStream& out, bool& success)
 {
@@ -121,7 +132,7 @@ void checkRepartitionOnImbalance(Teuchos::FancyOStream& out, bool& success)
   const int before = domain.counters().repartitions;
   FieldView x = particles->field(fields::position);
   for (int i = 0; i < particles->numOwned(); ++i)
-    for (int a = 0; a < Dim; ++a) x(i, a) *= 0.3;  // into [0, 0.3]^Dim
+    for (int a = 0; a < Dim; ++a) x(i, a) *= 0.5;  // into [0, 0.5]^Dim
   domain.rebuild();
   out << "ranks " << comm->getSize() << ": repartitions " << before << " -> " << domain.counters().repartitions
       << ", imbalance after " << domain.imbalance() << "\n";
@@ -141,4 +152,34 @@ TEUCHOS_UNIT_TEST(Migration, RepartitionsPastThreshold2D)
 TEUCHOS_UNIT_TEST(Migration, RepartitionsPastThreshold3D)
 {
   checkRepartitionOnImbalance<3>(out, success);
+}
+
+namespace {
+// Hysteresis: with the threshold at 1, a rule against the threshold alone
+// would repartition at every rebuild wherever the cells cannot split the work
+// exactly (3 and 8 ranks here); measured against the balance the partition
+// reached, rebuilds without motion keep the first partition.
+template <int Dim>
+void checkNoRepartitionWithoutMotion(Teuchos::FancyOStream& out, bool& success)
+{
+  auto comm = Teuchos::DefaultComm<int>::getComm();
+  const double dx = Dim == 2 ? 0.02 : 0.05;
+  auto particles = testing::makeBlock<Dim>(comm, dx, 0.3);
+  auto settings = testing::unitDomain<Dim>(2.6 * dx, 0.2 * dx);
+  settings.imbalanceThreshold = 1.0;
+  ParticleDomain<Dim> domain(*particles, settings);
+  for (int k = 0; k < 4; ++k) domain.rebuild();
+  out << "ranks " << comm->getSize() << ": imbalance " << domain.imbalance() << ", repartitions "
+      << domain.counters().repartitions << " in " << domain.counters().rebuilds << " rebuilds\n";
+  TEST_EQUALITY_CONST(domain.counters().repartitions, 1);
+}
+}  // namespace
+
+TEUCHOS_UNIT_TEST(Migration, NoRepartitionWithoutMotion2D)
+{
+  checkNoRepartitionWithoutMotion<2>(out, success);
+}
+TEUCHOS_UNIT_TEST(Migration, NoRepartitionWithoutMotion3D)
+{
+  checkNoRepartitionWithoutMotion<3>(out, success);
 }

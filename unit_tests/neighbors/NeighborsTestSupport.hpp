@@ -36,7 +36,7 @@ std::unique_ptr<ParticleSet<Dim>> makeBlock(const Teuchos::RCP<const Teuchos::Co
 }
 
 template <int Dim>
-DomainSettings<Dim> unitDomain(double support, double skin, PartitionMethod method = PartitionMethod::Metis)
+DomainSettings<Dim> unitDomain(double support, double skin, PartitionMethod method = PartitionMethod::Bisection)
 {
   DomainSettings<Dim> s;
   s.lower.fill(-0.1);

@@ -3,7 +3,7 @@
 // is split so that each rank's fluid + wall/4 is within the imbalance
 // threshold of the mean. Counting particles instead would give one rank all
 // the fluid at 2 ranks (weighted max/mean 1.6). imbalance() is checked
-// against the same measure summed here, at 1, 2 and 3 ranks.
+// against the same measure summed here, at 1, 2, 3 and 8 ranks.
 #include <Teuchos_CommHelpers.hpp>
 #include <Teuchos_DefaultComm.hpp>
 #include <Teuchos_UnitTestHarness.hpp>
@@ -48,6 +48,14 @@ void checkWorkBalance(PartitionMethod method, double boundaryWeight, Teuchos::Fa
   TEST_COMPARE(measured, <=, settings.imbalanceThreshold);
 }
 
+TEUCHOS_UNIT_TEST(WorkBalance, QuarterWeightWallsBisection2D)
+{
+  checkWorkBalance<2>(PartitionMethod::Bisection, 0.25, out, success);
+}
+TEUCHOS_UNIT_TEST(WorkBalance, QuarterWeightWallsBisection3D)
+{
+  checkWorkBalance<3>(PartitionMethod::Bisection, 0.25, out, success);
+}
 TEUCHOS_UNIT_TEST(WorkBalance, QuarterWeightWallsMetis2D)
 {
   checkWorkBalance<2>(PartitionMethod::Metis, 0.25, out, success);

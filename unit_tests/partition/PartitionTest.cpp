@@ -1,7 +1,12 @@
-// Partitions of three weight fields (uniform, a dense off-centre block in an
-// empty domain, no particles at all) on 2D and 3D grids, at the rank count
-// the test runs with: valid owners, the same vector on every rank, balanced,
-// every rank with work, and compact parts (few cut neighbour pairs).
+// Partitions of three work fields (uniform, a dense off-centre block in an
+// empty domain, no work at all) on 2D and 3D grids, at the rank count the
+// test runs with, the work handed in the way ranks hold it (cells split
+// between ranks and repeated on a rank): valid owners, the same on every
+// rank, balanced, every rank with work, and compact parts (few cut neighbour
+// pairs). The bisection also on a grid of 1e15 cells, which no table could
+// hold, and its tree on a hand-made case.
+#include <algorithm>
+#include <climits>
 #include <cstdint>
 #include <stdexcept>
 #include <string>
@@ -15,6 +20,8 @@
 
 namespace {
 using nami::CellGrid;
+using nami::CellLoad;
+using nami::CellOwnership;
 using nami::PartitionMethod;
 
 enum class Field { Uniform, Block, Empty };
@@ -24,14 +31,14 @@ const char* fieldName(Field f)
   return f == Field::Uniform ? "uniform" : f == Field::Block ? "block" : "empty";
 }
 
-// 40 x 30 and 16 x 12 x 10 unit cells.
+// 120 x 90 and 40 x 30 x 24 unit cells.
 template <int Dim>
 CellGrid<Dim> makeGrid()
 {
   if constexpr (Dim == 2)
-    return CellGrid<2>({0.0, 0.0}, {40.0, 30.0}, 1.0);
+    return CellGrid<2>({0.0, 0.0}, {120.0, 90.0}, 1.0);
   else
-    return CellGrid<3>({0.0, 0.0, 0.0}, {16.0, 12.0, 10.0}, 1.0);
+    return CellGrid<3>({0.0, 0.0, 0.0}, {40.0, 30.0, 24.0}, 1.0);
 }
 
 template <int Dim>
@@ -49,6 +56,29 @@ std::vector<double> weightsOf(const CellGrid<Dim>& grid, Field field)
     if (inside) w[id] = 10.0;
   }
   return w;
+}
+
+// This rank's share of the weights: every third cell split over all ranks,
+// the others whole on one rank, every fifth of those in two halves.
+template <int Dim>
+std::vector<CellLoad<Dim>> loadsOf(const CellGrid<Dim>& grid, const std::vector<double>& w, int rank, int size)
+{
+  std::vector<CellLoad<Dim>> loads;
+  for (nami::CellId id = 0; id < grid.numCells(); ++id) {
+    if (w[id] == 0.0) continue;
+    const auto cell = grid.indexOf(id);
+    if (id % 3 == 0) {
+      loads.push_back({cell, w[id] / size});
+    } else if (id % size == rank) {
+      if (id % 5 == 1) {
+        loads.push_back({cell, 0.5 * w[id]});
+        loads.push_back({cell, 0.5 * w[id]});
+      } else {
+        loads.push_back({cell, w[id]});
+      }
+    }
+  }
+  return loads;
 }
 
 long long checksum(const std::vector<int>& owner)  // FNV-1a
@@ -80,14 +110,20 @@ void checkMethod(PartitionMethod method, Teuchos::FancyOStream& out, bool& succe
   const CellGrid<Dim> grid = makeGrid<Dim>();
   for (Field field : allFields) {
     const std::vector<double> w = weightsOf(grid, field);
-    const std::vector<int> owner = nami::partitionCells(method, grid, w, comm);
-    TEST_EQUALITY(static_cast<nami::CellId>(owner.size()), grid.numCells());
-    if (static_cast<nami::CellId>(owner.size()) != grid.numCells()) return;
-
+    const CellOwnership<Dim> ownership =
+        nami::partitionCells(method, grid, loadsOf(grid, w, comm->getRank(), size), comm);
+    std::vector<int> owner(grid.numCells());
     int outOfRange = 0;
-    for (int o : owner) outOfRange += (o < 0 || o >= size);
+    for (nami::CellId id = 0; id < grid.numCells(); ++id) {
+      owner[id] = ownership.ownerOf(grid.indexOf(id));
+      outOfRange += owner[id] < 0 || owner[id] >= size;
+    }
     TEST_EQUALITY_CONST(outOfRange, 0);
     if (outOfRange) return;
+    if (method == PartitionMethod::Bisection && size > 1) {  // a tree, whatever the grid
+      TEST_ASSERT(ownership.isTree());
+      TEST_EQUALITY(static_cast<int>(ownership.cuts().size()), size - 1);
+    }
 
     const long long hash = checksum(owner);
     long long minHash = 0, maxHash = 0;
@@ -95,19 +131,23 @@ void checkMethod(PartitionMethod method, Teuchos::FancyOStream& out, bool& succe
     Teuchos::reduceAll<int, long long>(*comm, Teuchos::REDUCE_MAX, hash, Teuchos::outArg(maxHash));
     TEST_EQUALITY(minHash, maxHash);
 
-    // Without particles the partitioner splits the cells evenly: measure that.
+    // Without work the partitioner splits the cells evenly: measure that.
     const std::vector<double> balanced = field == Field::Empty ? std::vector<double>(w.size(), 1.0) : w;
-    const double imbalance = nami::imbalance(owner, balanced, size);
+    std::vector<double> load(size, 0.0);
+    std::vector<int> weightedCells(size, 0);
+    double total = 0.0;
+    for (std::size_t c = 0; c < owner.size(); ++c) {
+      load[owner[c]] += balanced[c];
+      total += balanced[c];
+      if (balanced[c] > 0.0) ++weightedCells[owner[c]];
+    }
+    const double imbalance = *std::max_element(load.begin(), load.end()) / (total / size);
     long edges = 0, cut = 0;
     countEdges(grid, owner, edges, cut);
     out << nami::partitionMethodName(method) << " " << Dim << "D " << fieldName(field) << " on " << size
         << " ranks: imbalance " << std::to_string(imbalance) << ", cut " << cut << " of " << edges
         << " neighbour pairs\n";
     TEST_COMPARE(imbalance, <=, 1.05);
-
-    std::vector<int> weightedCells(size, 0);
-    for (std::size_t c = 0; c < owner.size(); ++c)
-      if (balanced[c] > 0.0) ++weightedCells[owner[c]];
     for (int r = 0; r < size; ++r) TEST_COMPARE(weightedCells[r], >=, 1);
 
     // A random assignment cuts a fraction 1 - 1/size of the pairs; compact parts far fewer.
@@ -116,6 +156,14 @@ void checkMethod(PartitionMethod method, Teuchos::FancyOStream& out, bool& succe
 }
 }  // namespace
 
+TEUCHOS_UNIT_TEST(CellPartitioner, Bisection2D)
+{
+  checkMethod<2>(PartitionMethod::Bisection, out, success);
+}
+TEUCHOS_UNIT_TEST(CellPartitioner, Bisection3D)
+{
+  checkMethod<3>(PartitionMethod::Bisection, out, success);
+}
 TEUCHOS_UNIT_TEST(CellPartitioner, Metis2D)
 {
   checkMethod<2>(PartitionMethod::Metis, out, success);
@@ -133,38 +181,79 @@ TEUCHOS_UNIT_TEST(CellPartitioner, Rcb3D)
   checkMethod<3>(PartitionMethod::Rcb, out, success);
 }
 
-TEUCHOS_UNIT_TEST(CellPartitioner, RejectsBadWeights)
+// 1e5 cells a side, 1e15 in all: the bisection balances a few thousand loaded
+// cells scattered over it; a table over the grid is refused.
+TEUCHOS_UNIT_TEST(CellPartitioner, BisectionOfAGridNoTableHolds)
+{
+  const auto comm = Teuchos::DefaultComm<int>::getComm();
+  const int rank = comm->getRank(), size = comm->getSize();
+  const CellGrid<3> grid({0.0, 0.0, 0.0}, {1.0e5, 1.0e5, 1.0e5}, 1.0);
+  TEST_EQUALITY_CONST(grid.numCells(), 1000000000000000LL);
+  std::vector<CellLoad<3>> mine;  // a 40^3 block near one corner and a 20^3 block near the other, by rank
+  std::vector<CellGrid<3>::Index> all;
+  for (int i = 0; i < 40; ++i)
+    for (int j = 0; j < 40; ++j)
+      for (int k = 0; k < 40; ++k) all.push_back({100 + i, 2000 + j, 300 + k});
+  for (int i = 0; i < 20; ++i)
+    for (int j = 0; j < 20; ++j)
+      for (int k = 0; k < 20; ++k) all.push_back({99000 + i, 90000 + j, 70000 + k});
+  for (std::size_t n = 0; n < all.size(); ++n)
+    if (static_cast<int>(n % size) == rank) mine.push_back({all[n], 1.0});
+  const auto ownership = nami::partitionCells(PartitionMethod::Bisection, grid, mine, comm);
+  std::vector<double> load(size, 0.0);
+  for (const auto& c : all) load[ownership.ownerOf(c)] += 1.0;
+  const double largest = *std::max_element(load.begin(), load.end());
+  out << size << " ranks: largest share " << largest << " of " << all.size() << ", tree bytes " << ownership.bytes()
+      << "\n";
+  TEST_COMPARE(largest, <=, 1.01 * static_cast<double>(all.size()) / size + 1.0);
+  TEST_COMPARE(ownership.bytes(), <=, static_cast<std::size_t>(size) * sizeof(CellOwnership<3>::Cut));
+  if (size > 1) {
+    TEST_THROW(nami::partitionCells(PartitionMethod::Metis, grid, mine, comm), std::invalid_argument);
+  }
+}
+
+TEUCHOS_UNIT_TEST(CellPartitioner, TreeLookupOfHandMadeCase)
+{
+  // Root: cells before (2, 1) in x-then-y order go below, to rank 0; above,
+  // cells before y = 3 (then x = INT_MIN: whole rows) go to rank 1, the rest to 2.
+  using Cut = CellOwnership<2>::Cut;
+  const auto ownership = CellOwnership<2>::tree({Cut{{0, 1}, {2, 1}, -1, 1}, Cut{{1, 0}, {INT_MIN, 3}, -2, -3}});
+  TEST_EQUALITY_CONST(ownership.ownerOf({1, 7}), 0);
+  TEST_EQUALITY_CONST(ownership.ownerOf({2, 0}), 0);
+  TEST_EQUALITY_CONST(ownership.ownerOf({2, 1}), 1);
+  TEST_EQUALITY_CONST(ownership.ownerOf({5, 2}), 1);
+  TEST_EQUALITY_CONST(ownership.ownerOf({2, 3}), 2);
+  TEST_EQUALITY_CONST(ownership.ownerOf({9, 9}), 2);
+  TEST_EQUALITY_CONST(CellOwnership<2>::single(0).ownerOf({4, 4}), 0);
+  TEST_ASSERT(CellOwnership<2>().empty());
+}
+
+TEUCHOS_UNIT_TEST(CellPartitioner, RejectsBadLoadsOnEveryRank)
 {
   const auto comm = Teuchos::DefaultComm<int>::getComm();
   const CellGrid<2> grid = makeGrid<2>();
-  TEST_THROW(nami::partitionCells(PartitionMethod::Metis, grid, std::vector<double>(7, 1.0), comm),
-             std::invalid_argument);
-  std::vector<double> w(grid.numCells(), 1.0);
-  w[5] = -1.0;
-  TEST_THROW(nami::partitionCells(PartitionMethod::Rcb, grid, w, comm), std::invalid_argument);
+  for (PartitionMethod m : {PartitionMethod::Bisection, PartitionMethod::Metis, PartitionMethod::Rcb}) {
+    std::vector<CellLoad<2>> outside, negative;
+    if (comm->getRank() == 0) {  // only one rank holds the bad load; all must throw
+      outside.push_back({{120, 3}, 1.0});
+      negative.push_back({{4, 3}, -1.0});
+    }
+    TEST_THROW(nami::partitionCells(m, grid, outside, comm), std::invalid_argument);
+    TEST_THROW(nami::partitionCells(m, grid, negative, comm), std::invalid_argument);
+  }
 }
 
 TEUCHOS_UNIT_TEST(CellPartitioner, NamesRoundTripAndRejectUnknown)
 {
-  for (PartitionMethod m : {PartitionMethod::Metis, PartitionMethod::Rcb})
+  for (PartitionMethod m : {PartitionMethod::Bisection, PartitionMethod::Metis, PartitionMethod::Rcb})
     TEST_ASSERT(nami::partitionMethodFromName(nami::partitionMethodName(m)) == m);
-  TEST_ASSERT(nami::partitionMethodNames() == std::vector<std::string>({"METIS", "RCB"}));
+  TEST_ASSERT(nami::partitionMethodNames() == std::vector<std::string>({"Bisection", "METIS", "RCB"}));
   std::string message;
   try {
     nami::partitionMethodFromName("ParMETIS");
   } catch (const std::invalid_argument& e) {
     message = e.what();
   }
-  TEST_ASSERT(message.find("\"METIS\"") != std::string::npos && message.find("\"RCB\"") != std::string::npos);
-}
-
-TEUCHOS_UNIT_TEST(CellPartitioner, ImbalanceOfHandMadeCase)
-{
-  const std::vector<int> owner{0, 0, 1, 2};
-  const std::vector<double> w{1.0, 2.0, 3.0, 6.0};
-  TEST_FLOATING_EQUALITY(nami::imbalance(owner, w, 3), 1.5, 1e-14);  // loads 3 3 6, mean 4
-  TEST_FLOATING_EQUALITY(nami::imbalance(owner, w, 4), 2.0, 1e-14);  // loads 3 3 6 0, mean 3
-  TEST_FLOATING_EQUALITY(nami::imbalance({0, 1, 1}, {2.0, 1.0, 1.0}, 2), 1.0, 1e-14);
-  TEST_EQUALITY_CONST(nami::imbalance({0, 1}, {0.0, 0.0}, 2), 1.0);  // nothing to balance
-  TEST_THROW(nami::imbalance({0, 3}, {1.0, 1.0}, 3), std::invalid_argument);
+  TEST_ASSERT(message.find("\"Bisection\"") != std::string::npos && message.find("\"METIS\"") != std::string::npos &&
+              message.find("\"RCB\"") != std::string::npos);
 }

@@ -13,8 +13,9 @@
 //    Krylov vectors;
 //  - ISPH: the solver's bytes() is what it needs at its peak, the matrix,
 //    preconditioner and Krylov vectors of the solve: no less than 99 per
-//    cent of what it releases (Tpetra's bookkeeping beyond values, columns
-//    and offsets is a few bytes a row), and within 10 per cent of the peak
+//    cent of what it releases (Tpetra's bookkeeping beyond values, columns,
+//    offsets, the column map's IDs and the Import's lists is a few bytes a
+//    row), and within 10 per cent of the peak
 //    of the solves less the rows (what the peak holds besides are the solve's
 //    short-lived vectors, about five of the some 70 vectors' worth that
 //    matrix, preconditioner and CG hold: 7 per cent).
