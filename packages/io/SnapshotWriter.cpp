@@ -62,9 +62,11 @@ void onRootAgreed(const Teuchos::Comm<int>& comm, const std::string& what, Actio
 }  // namespace
 
 template <int Dim>
-SnapshotWriter<Dim>::SnapshotWriter(std::string directory, std::string prefix, std::vector<std::string> fieldNames)
+SnapshotWriter<Dim>::SnapshotWriter(std::string directory, std::string prefix, std::vector<std::string> fieldNames,
+                                    bool singlePrecision)
     : directory_(std::move(directory)),
       prefix_(std::move(prefix)),
+      singlePrecision_(singlePrecision),
       index_((std::filesystem::path(directory_) / (prefix_ + ".xmf")).string())
 {
   for (std::string& name : fieldNames)
@@ -112,13 +114,14 @@ void SnapshotWriter<Dim>::write(const ParticleSet<Dim>& particles, double time, 
       std::iota(vertices.begin(), vertices.end(), static_cast<long long>(block.offset));
       detail::writeRows(h5, "connectivity", H5T_STD_I64LE, H5T_NATIVE_LLONG, vertices.data(), block, 0);
       // Three coordinates in 2D as well: ParaView's XYZ geometry wants them.
+      // HDF5 converts the doubles to the file's type as it writes.
+      const hid_t floatType = singlePrecision_ ? H5T_IEEE_F32LE : H5T_IEEE_F64LE;
       const std::vector<double> x = detail::ownedRows(particles.field(fields::position), n, 3);
-      detail::writeRows(h5, "position", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, x.data(), block, 3);
+      detail::writeRows(h5, "position", floatType, H5T_NATIVE_DOUBLE, x.data(), block, 3);
       for (const XdmfAttribute& a : attributes) {
         if (a.integer) continue;  // /id, written above
         const std::vector<double> rows = detail::ownedRows(particles.field(a.name), n, a.columns);
-        detail::writeRows(h5, a.name, H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, rows.data(), block,
-                          a.columns == 1 ? 0 : a.columns);
+        detail::writeRows(h5, a.name, floatType, H5T_NATIVE_DOUBLE, rows.data(), block, a.columns == 1 ? 0 : a.columns);
       }
     });
   } catch (const std::exception& e) {
@@ -136,7 +139,8 @@ void SnapshotWriter<Dim>::write(const ParticleSet<Dim>& particles, double time, 
   // Every rank keeps the same list, so that any of them could write it; only
   // rank 0 does, after every rank has closed the snapshot it points to.
   XdmfIndex updated = index_;
-  updated.add({fileName(prefix_, step), time, step, static_cast<GlobalId>(block.total), attributes});
+  updated.add(
+      {fileName(prefix_, step), time, step, static_cast<GlobalId>(block.total), singlePrecision_ ? 4 : 8, attributes});
   onRootAgreed(*particles.comm(), "cannot update XDMF index \"" + index_.path() + "\"", [&] { updated.save(); });
   index_ = std::move(updated);
 }

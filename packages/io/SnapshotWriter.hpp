@@ -4,8 +4,8 @@
 //
 // <dir>/<prefix>_<step, 7 digits>.h5 holds the owned particles in rank order:
 // /id (int64, N), /position (N x 3; z = 0 in 2D), /connectivity (the vertex
-// cells, 0 .. N-1), each scalar field (N) and each vector field (N x 3), and
-// attributes time and step. <dir>/<prefix>.xmf
+// cells, 0 .. N-1), each scalar field (N) and each vector field (N x 3), in
+// double or single precision, and attributes time and step. <dir>/<prefix>.xmf
 // lists every snapshot this writer wrote (see XdmfIndex).
 #include <string>
 #include <vector>
@@ -19,8 +19,11 @@ template <int Dim>
 class SnapshotWriter {
  public:
   /// fieldNames: fields written besides /id and /position, each with 1 or Dim
-  /// components (repeats and "position" are ignored).
-  SnapshotWriter(std::string directory, std::string prefix, std::vector<std::string> fieldNames);
+  /// components (repeats and "position" are ignored). singlePrecision: the
+  /// position and the fields stored as 4-byte floats (half the bytes; about
+  /// seven digits, enough to look at), /id and /connectivity as they are.
+  SnapshotWriter(std::string directory, std::string prefix, std::vector<std::string> fieldNames,
+                 bool singlePrecision = false);
 
   /// Collective over particles.comm(). Creates the directory if needed;
   /// rank 0 rewrites the index once every rank has written its rows. Throws
@@ -43,6 +46,7 @@ class SnapshotWriter {
   std::string directory_;
   std::string prefix_;
   std::vector<std::string> fieldNames_;
+  bool singlePrecision_ = false;
   XdmfIndex index_;
 };
 

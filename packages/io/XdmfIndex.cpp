@@ -52,8 +52,8 @@ std::string exact(double value)
 void writeDataItem(std::ostream& os, const XdmfSnapshot& s, const std::string& dataset, int columns, bool integer)
 {
   os << "          <DataItem Dimensions=\"" << s.count << (columns > 1 ? " " + std::to_string(columns) : "")
-     << "\" NumberType=\"" << (integer ? "Int" : "Float") << "\" Precision=\"8\" Format=\"HDF\">" << escaped(s.file)
-     << ":/" << escaped(dataset) << "</DataItem>\n";
+     << "\" NumberType=\"" << (integer ? "Int" : "Float") << "\" Precision=\"" << (integer ? 8 : s.floatBytes)
+     << "\" Format=\"HDF\">" << escaped(s.file) << ":/" << escaped(dataset) << "</DataItem>\n";
 }
 
 void writeGrid(std::ostream& os, const XdmfSnapshot& s)
@@ -109,7 +109,9 @@ XdmfSnapshot parseGrid(const Teuchos::XMLObject& grid)
     a.integer = item.hasAttribute("NumberType") && item.getAttribute("NumberType") == "Int";
     s.attributes.push_back(a);
   }
-  const std::string where = content(child(child(grid, "Geometry"), "DataItem"));
+  const Teuchos::XMLObject& geometry = child(child(grid, "Geometry"), "DataItem");
+  if (geometry.hasAttribute("Precision")) s.floatBytes = std::stoi(geometry.getAttribute("Precision"));
+  const std::string where = content(geometry);
   const auto colon = where.rfind(":/");
   if (colon == std::string::npos) throw std::runtime_error("geometry \"" + where + "\" is not <file>:/<dataset>");
   s.file = where.substr(0, colon);

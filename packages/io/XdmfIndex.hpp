@@ -25,6 +25,7 @@ struct XdmfSnapshot {
   double time = 0.0;
   long step = 0;
   GlobalId count = 0;
+  int floatBytes = 8;  ///< 8: /position and the float fields are doubles; 4: single precision
   std::vector<XdmfAttribute> attributes;
 };
 

@@ -113,6 +113,9 @@ void declareRunParameters(Teuchos::ParameterList& valid, int dim)
   Teuchos::Array<std::string> snapshotFields;
   for (const char* f : {"velocity", "pressure", "density", "kind"}) snapshotFields.push_back(f);
   output.set("Snapshot Fields", snapshotFields, "Fields in each snapshot (position is always written)");
+  addEnum(output, "Snapshot Precision", "Double", {"Double", "Single"},
+          "Storage of the snapshots' position and fields: 8-byte doubles, or 4-byte floats (about seven digits, "
+          "half the bytes; the particle IDs stay 8-byte integers). Checkpoints are always double");
   addInteger(output, "Checkpoint Interval", 0, 0, std::numeric_limits<int>::max(),
              "Steps between checkpoints (restart files); 0 = none");
   addInteger(output, "Progress Interval", 200, 1, std::numeric_limits<int>::max(),

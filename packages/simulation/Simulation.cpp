@@ -184,7 +184,8 @@ Simulation<Dim>::Simulation(const Teuchos::RCP<const Teuchos::Comm<int>>& comm, 
       const auto names = output.get<Teuchos::Array<std::string>>("Snapshot Fields");
       try {
         snapshots_ = std::make_unique<SnapshotWriter<Dim>>(outputDirectory_, "snapshot",
-                                                           std::vector<std::string>(names.begin(), names.end()));
+                                                           std::vector<std::string>(names.begin(), names.end()),
+                                                           output.get<std::string>("Snapshot Precision") == "Single");
       } catch (const std::invalid_argument& e) {
         throw InputError("parameter 'Nami/Output/Snapshot Fields': " + std::string(e.what()));
       }
@@ -278,7 +279,10 @@ void Simulation<Dim>::writeCheckpoint()
     for (const auto& [key, value] : b->checkpointScalars()) state.scalars[b->settings().path + ": " + key] = value;
   if (!openBoundaries_.empty()) state.scalars["next particle id"] = static_cast<double>(nextParticleId_);
   state.provenance = restartProvenance(input_, kernel_);
-  nami::writeCheckpoint(outputDirectory_ + "/" + checkpointFile, *particles_, state);
+  {
+    Teuchos::TimeMonitor tm(*Teuchos::TimeMonitor::getNewTimer("Nami: checkpoint"));
+    nami::writeCheckpoint(outputDirectory_ + "/" + checkpointFile, *particles_, state);
+  }
   // A restart begins with a fresh neighbour list; so does the run itself, so
   // that both continue with the same lists and the same bits.
   domain_->rebuild();
@@ -423,6 +427,7 @@ void Simulation<Dim>::timeLoop(std::ostream& log)
       diagnostics_->sample(*particles_, time_);
     }
     if (snapshots_ && time_ >= nextSnapshot_ * (1.0 - 1e-12)) {
+      Teuchos::TimeMonitor tm(*Teuchos::TimeMonitor::getNewTimer("Nami: snapshot"));
       snapshots_->write(*particles_, time_, step_);
       while (nextSnapshot_ <= time_ * (1.0 + 1e-12)) nextSnapshot_ += snapshotInterval;
     }

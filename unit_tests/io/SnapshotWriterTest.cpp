@@ -178,6 +178,69 @@ TEUCHOS_UNIT_TEST(Snapshot, WritesParallelHdf5AndXdmf3D)
   checkSnapshots<3>(out, success);
 }
 
+// Single precision: the position and the fields as 4-byte floats holding the
+// doubles rounded to float, the IDs and cells still 8-byte integers, and the
+// index saying so per dataset and reading it back.
+TEUCHOS_UNIT_TEST(Snapshot, SinglePrecisionStoresFloats)
+{
+  auto comm = Teuchos::DefaultComm<int>::getComm();
+  const std::string dir = testing::freshDirectory(*comm, "snapshots_single") + "/out";
+  const int n = 5;
+  auto particles = testing::makeParticles<3>(comm, n);
+  const GlobalId total = particles->numGlobal();
+  SnapshotWriter<3> writer(dir, "snap", {fields::pressure, fields::velocity}, true);
+  testing::setValues(*particles, fields::pressure, 1);
+  testing::setValues(*particles, fields::velocity, 2);
+  writer.write(*particles, 0.5, 7);
+  if (comm->getRank() != 0) return;
+
+  const hid_t file = H5Fopen(writer.snapshotPath(7).c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+  TEST_ASSERT(file >= 0);
+  if (file < 0) return;
+  const auto storedBytes = [&](const char* name) {
+    const hid_t dataset = H5Dopen2(file, name, H5P_DEFAULT);
+    const hid_t type = H5Dget_type(dataset);
+    const std::size_t size = H5Tget_size(type);
+    H5Tclose(type);
+    H5Dclose(dataset);
+    return static_cast<int>(size);
+  };
+  TEST_EQUALITY_CONST(storedBytes("position"), 4);
+  TEST_EQUALITY_CONST(storedBytes("pressure"), 4);
+  TEST_EQUALITY_CONST(storedBytes("velocity"), 4);
+  TEST_EQUALITY_CONST(storedBytes("id"), 8);
+  TEST_EQUALITY_CONST(storedBytes("connectivity"), 8);
+  std::vector<hsize_t> dims;
+  const auto ids = readDataset<long long>(file, "id", H5T_NATIVE_LLONG, dims);
+  const auto x = readDataset<float>(file, "position", H5T_NATIVE_FLOAT, dims);
+  const auto p = readDataset<float>(file, "pressure", H5T_NATIVE_FLOAT, dims);
+  H5Fclose(file);
+  TEST_EQUALITY(static_cast<GlobalId>(ids.size()), total);
+  TEST_EQUALITY(static_cast<GlobalId>(p.size()), total);
+  int badPosition = 0, badPressure = 0;
+  for (std::size_t j = 0; j < ids.size() && j < p.size(); ++j) {
+    const Point<3> at = testing::latticePoint<3>(ids[j], n);
+    for (int a = 0; a < 3; ++a) badPosition += x[3 * j + a] != static_cast<float>(at[a]);
+    badPressure += p[j] != static_cast<float>(testing::valueOf(ids[j], 0, 1));
+  }
+  TEST_EQUALITY_CONST(badPosition, 0);
+  TEST_EQUALITY_CONST(badPressure, 0);
+
+  const Teuchos::XMLObject xdmf = Teuchos::FileInputSource(writer.indexPath()).getObject();
+  const Teuchos::XMLObject& grid = child(child(child(xdmf, "Domain"), "Grid"), "Grid");
+  TEST_EQUALITY(child(child(grid, "Geometry"), "DataItem").getAttribute("Precision"), "4");
+  TEST_EQUALITY(child(child(grid, "Topology"), "DataItem").getAttribute("Precision"), "8");
+  for (int i = 0; i < grid.numChildren(); ++i) {
+    const Teuchos::XMLObject& a = grid.getChild(i);
+    if (a.getTag() != "Attribute") continue;
+    TEST_EQUALITY(child(a, "DataItem").getAttribute("Precision"), a.getAttribute("Name") == "id" ? "8" : "4");
+  }
+  XdmfIndex reread(writer.indexPath());
+  reread.load();
+  TEST_EQUALITY_CONST(reread.snapshots().size(), 1u);
+  if (!reread.snapshots().empty()) TEST_EQUALITY_CONST(reread.snapshots()[0].floatBytes, 4);
+}
+
 TEUCHOS_UNIT_TEST(Snapshot, MissingFieldIsRefused)
 {
   auto comm = Teuchos::DefaultComm<int>::getComm();
