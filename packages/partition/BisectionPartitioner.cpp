@@ -179,7 +179,7 @@ CellOwnership<Dim> bisectCells(const CellGrid<Dim>& grid, const std::vector<Cell
 
     // The cuts, the next level's groups, and where each load goes.
     std::vector<Group<Dim>> next;
-    std::vector<int> belowOf(numGroups, -1), aboveOf(numGroups, -1);
+    std::vector<int> cutOf(numGroups), belowOf(numGroups, -1), aboveOf(numGroups, -1);
     for (int g = 0; g < numGroups; ++g) {
       const Group<Dim>& group = groups[g];
       const int a = axes[g][0], below = group.numRanks / 2;
@@ -187,7 +187,7 @@ CellOwnership<Dim> bisectCells(const CellGrid<Dim>& grid, const std::vector<Cell
         const int extent = std::max(0, group.hi[a] - group.lo[a] + 1);
         threshold[g][a] = group.lo[a] + static_cast<int>(static_cast<long long>(extent) * below / group.numRanks);
       }
-      const int node = static_cast<int>(cuts.size());
+      const int node = cutOf[g] = static_cast<int>(cuts.size());
       cuts.push_back(Cut{axes[g], threshold[g], -1, -1});
       link(cuts, group, node);
 
@@ -212,8 +212,7 @@ CellOwnership<Dim> bisectCells(const CellGrid<Dim>& grid, const std::vector<Cell
     }
     for (std::size_t i = 0; i < cells.size(); ++i) {
       const int g = groupOf[i];
-      if (g >= 0)
-        groupOf[i] = CellOwnership<Dim>::before(cells[i], cuts[cuts.size() - numGroups + g]) ? belowOf[g] : aboveOf[g];
+      if (g >= 0) groupOf[i] = CellOwnership<Dim>::before(cells[i], cuts[cutOf[g]]) ? belowOf[g] : aboveOf[g];
     }
     groups = std::move(next);
   }

@@ -15,6 +15,7 @@
 // where a plane between slabs could only balance to a slab's.
 #include <array>
 #include <cstddef>
+#include <optional>
 #include <vector>
 
 #include "core/CellGrid.hpp"
@@ -56,7 +57,7 @@ class CellOwnership {
   static CellOwnership table(const CellGrid<Dim>& grid, std::vector<int> owner)
   {
     CellOwnership o;
-    o.shape_ = grid.shape();
+    o.grid_ = grid;
     o.table_ = std::move(owner);
     return o;
   }
@@ -67,11 +68,7 @@ class CellOwnership {
 
   int ownerOf(const Index& c) const
   {
-    if (!table_.empty()) {
-      CellId id = 0;
-      for (int a = Dim - 1; a >= 0; --a) id = id * shape_[a] + c[a];
-      return table_[id];
-    }
+    if (!table_.empty()) return table_[grid_->idOf(c)];
     if (cuts_.empty()) return singleRank_;
     int node = 0;
     for (;;) {
@@ -98,7 +95,7 @@ class CellOwnership {
  private:
   int singleRank_ = -1;
   std::vector<Cut> cuts_;
-  Index shape_{};
+  std::optional<CellGrid<Dim>> grid_;  ///< the table's grid
   std::vector<int> table_;
 };
 
