@@ -219,7 +219,7 @@ TEUCHOS_UNIT_TEST(Checkpoint, RanksWithoutParticlesTakePart)
   // Two particles, both on the last rank: the others write and read no rows
   // but must still join every collective call.
   auto comm = Teuchos::DefaultComm<int>::getComm();
-  const std::string path = testing::freshDirectory(*comm, "few") + "/run.chk";
+  const std::string path = testing::freshDirectory(*comm, "few_checkpoint") + "/run.chk";
   const bool last = comm->getRank() == comm->getSize() - 1;
   ParticleSet<3> particles(comm, last ? std::vector<GlobalId>{7, 3} : std::vector<GlobalId>{});
   testing::setValues(particles, fields::position, 0);

@@ -29,7 +29,8 @@ inline bool sameBits(double a, double b)
   return std::memcmp(&a, &b, sizeof a) == 0;
 }
 
-/// <test binary dir>/np<size>/<name>, empty; collective.
+/// <test binary dir>/np<size>/<name>, empty; collective. The io tests share that
+/// folder and ctest runs them side by side: each test needs a name of its own.
 inline std::string freshDirectory(const Teuchos::Comm<int>& comm, const std::string& name)
 {
   const auto dir = std::filesystem::current_path() / ("np" + std::to_string(comm.getSize())) / name;

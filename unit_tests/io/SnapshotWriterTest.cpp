@@ -310,7 +310,7 @@ TEUCHOS_UNIT_TEST(Snapshot, ResumeAfterDropsLaterSnapshots)
 TEUCHOS_UNIT_TEST(Snapshot, RanksWithoutParticlesTakePart)
 {
   auto comm = Teuchos::DefaultComm<int>::getComm();
-  const std::string dir = testing::freshDirectory(*comm, "few");
+  const std::string dir = testing::freshDirectory(*comm, "few_snapshot");
   const bool last = comm->getRank() == comm->getSize() - 1;
   ParticleSet<2> particles(comm, last ? std::vector<GlobalId>{7, 3} : std::vector<GlobalId>{});
   SnapshotWriter<2> writer(dir, "snap", {fields::kind});
