@@ -34,8 +34,11 @@ find_package(Boost 1.74 REQUIRED)
 # privately by nami_terrain alone: its include directory (/usr/include/gdal)
 # holds no HDF5 header, so the parallel HDF5 above keeps its place.
 find_package(GDAL CONFIG QUIET)
-option(NAMI_WITH_GDAL "Read terrain rasters through GDAL (GeoTIFF, ...)" ${GDAL_FOUND})
+option(NAMI_WITH_GDAL "Read terrain rasters (GeoTIFF, ...) and building footprints (Shapefile, ...) through GDAL" ${GDAL_FOUND})
 if(NAMI_WITH_GDAL AND NOT GDAL_FOUND)
   message(FATAL_ERROR "NAMI_WITH_GDAL is ON but GDAL was not found; on Debian install libgdal-dev")
 endif()
-message(STATUS "GDAL terrain rasters: ${NAMI_WITH_GDAL}")
+message(STATUS "GDAL terrain rasters and building footprints: ${NAMI_WITH_GDAL}")
+
+# nlohmann/json parses GeoJSON building footprints (packages/structures), header-only.
+find_package(nlohmann_json 3 REQUIRED)

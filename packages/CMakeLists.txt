@@ -1,4 +1,4 @@
-# Dependency order: input <- core <- partition <- neighbors <- scene (<- terrain), operators <- schemes <- wcsph
+# Dependency order: input <- core <- partition <- neighbors <- scene (<- terrain, structures), operators <- schemes <- wcsph
 # <- simulation; boundaries (core) <- simulation.
 add_subdirectory(input)
 add_subdirectory(core)
@@ -6,6 +6,7 @@ add_subdirectory(partition)
 add_subdirectory(neighbors)
 add_subdirectory(boundaries)
 add_subdirectory(terrain)
+add_subdirectory(structures)
 add_subdirectory(scene)
 add_subdirectory(operators)
 add_subdirectory(io)

@@ -47,6 +47,9 @@ inline const std::string openBoundary = "open boundary";
 /// fluid particles the detector puts on the free surface (P = 0), 0 on every
 /// other (operators/FreeSurface.hpp); without it the surface is rho < beta rho0.
 inline const std::string freeSurface = "free surface";
+/// On terrain scenes with buildings only: 1 + the index of the building a
+/// wall or dummy particle belongs to (scene/TerrainBuildings.hpp), 0 elsewhere.
+inline const std::string building = "building";
 }  // namespace fields
 
 enum class ParticleKind { Fluid = 0, Wall = 1, Dummy = 2 };

@@ -57,9 +57,13 @@ std::unique_ptr<ParticleSet<Dim>> buildParticles(const Teuchos::RCP<const Teucho
   FieldView mass = particles->field(fields::mass);
   const double m = density * std::pow(terrain.spacing(), Dim);
   int i = 0;
-  terrain.forEachParticle([&](const Point<Dim>& p, ParticleKind k) {
+  const bool buildings = terrain.buildingsStanding() > 0;
+  if (buildings) particles->addField(fields::building);
+  FieldView building = buildings ? particles->field(fields::building) : FieldView();
+  terrain.forEachParticle([&](const Point<Dim>& p, ParticleKind k, int b) {
     for (int a = 0; a < Dim; ++a) x(i, a) = p[a];
     kind(i) = static_cast<double>(k);
+    if (buildings) building(i) = b + 1;
     mass(i++) = m;
   });
   GlobalId boxFirst = 0;

@@ -194,6 +194,16 @@ SceneLayout<Dim> sceneLayout(const Teuchos::Comm<int>& comm, const Teuchos::Para
       surface = [wave = *layout.solitaryWave](const Point<Dim - 1>& p) { return wave.surface(p[0]); };
     }
     layout.terrain = std::make_shared<const TerrainLattice<Dim>>(comm, settings, dx, layers, surface);
+    if (!settings.buildingsFile.empty()) {
+      const long long features = layout.terrain->buildingFeatures(), standing = layout.terrain->buildingsStanding();
+      std::string note = std::to_string(standing) + " of the " + std::to_string(features) +
+                         " buildings of 'Nami/Scene/Terrain/Buildings/File' ('" + settings.buildingsFile +
+                         "') stand on the lattice";
+      if (standing < features)
+        note += "; the other " + std::to_string(features - standing) +
+                " cover no column centre (smaller than a particle spacing, or outside the footprint)";
+      layout.notes.push_back(note);
+    }
     layout.wallThickness = layers * dx;
     layout.latticeEnd = layout.terrain->counts().total();
   } else {

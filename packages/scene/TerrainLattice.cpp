@@ -12,6 +12,7 @@
 #include "input/InputValidation.hpp"
 #include "input/ValueText.hpp"
 #include "scene/TerrainBed.hpp"
+#include "scene/TerrainBuildings.hpp"
 
 namespace nami {
 
@@ -101,26 +102,51 @@ TerrainLattice<Dim>::TerrainLattice(const Teuchos::Comm<int>& comm, const Terrai
   double lowestBed = HUGE_VAL;
   int lowLevel = std::numeric_limits<int>::max(), topLevel = std::numeric_limits<int>::min();
   try {
-    std::vector<int> kb;  // k_b of the halo columns [halo0, halo1)
+    std::vector<int> kb, kg;  // k_b of the halo columns [halo0, halo1), and the ground's (without buildings)
+    std::unique_ptr<TerrainBuildings> buildings;
     if (column0_ < column1_) {
       Point<Dim - 1> lo = centre(halo0), hi = centre(halo1 - 1);
       if (Dim == 3) {  // the halo spans whole rows
         lo[0] = centre(0)[0];
         hi[0] = centre(shape_[0] - 1)[0];
       }
+      if constexpr (Dim == 3) {
+        if (!settings.buildingsFile.empty()) {
+          LatticeColumns grid;
+          grid.first = centre(0);
+          grid.dx = dx;
+          grid.nx = shape_[0];
+          grid.ny = shape_[1];
+          grid.i0 = grid.j0 = layers;
+          grid.i1 = layers + inner[0];
+          grid.j1 = layers + inner[1];
+          buildings = std::make_unique<TerrainBuildings>(settings, grid, halo0, halo1);
+          Point<2> blo{}, bhi{};
+          if (buildings->bounds(blo, bhi))  // the bed under whole buildings, for their bases
+            for (int a = 0; a < 2; ++a) {
+              lo[a] = std::min(lo[a], blo[a]);
+              hi[a] = std::max(hi[a], bhi[a]);
+            }
+        }
+      }
       bed.load(lo, hi);
+      if constexpr (Dim == 3)
+        if (buildings) buildings->standOn([&bed](const Point<2>& h) { return bed.elevation(h); });
       kb.resize(static_cast<std::size_t>(halo1 - halo0));
+      kg.resize(kb.size());
       std::array<long long, Dim - 1> i{};
       for (long long c = halo0; c < halo1; ++c) {
         const bool in = indexOf(c, i);
         int& k = kb[static_cast<std::size_t>(c - halo0)];
         if (!in && settings.sideWalls) {
-          k = wallLevel;
+          k = kg[static_cast<std::size_t>(c - halo0)] = wallLevel;
           continue;
         }
         const Point<Dim - 1> h = centre(c);
         const double b = bed.elevation(h);  // beyond the footprint: at the nearest footprint point
-        k = firstLevelAbove(b, stillWater_, dx);
+        k = kg[static_cast<std::size_t>(c - halo0)] = firstLevelAbove(b, stillWater_, dx);
+        if (in && buildings && buildings->buildingAt(c) >= 0)
+          k = std::max(k, firstLevelAbove(buildings->roofAt(c), stillWater_, dx));
         if (in && c >= column0_ && c < column1_) lowestBed = std::min(lowestBed, b);
       }
     }
@@ -147,6 +173,8 @@ TerrainLattice<Dim>::TerrainLattice(const Teuchos::Comm<int>& comm, const Terrai
       const bool in = indexOf(c, i);
       Column& col = cols_[static_cast<std::size_t>(c - column0_)];
       col.bed = kb[static_cast<std::size_t>(c - halo0)];
+      col.ground = kg[static_cast<std::size_t>(c - halo0)];
+      if (buildings && col.bed > col.ground) col.building = static_cast<int>(buildings->buildingAt(c));
       col.low = col.bed;
       col.wallFrom = col.bed - 1;
       for (const Neighbour& n : around) {
@@ -165,11 +193,18 @@ TerrainLattice<Dim>::TerrainLattice(const Teuchos::Comm<int>& comm, const Terrai
       lowLevel = std::min(lowLevel, col.low);
       topLevel = std::max(topLevel, std::max(col.surface, std::max(col.bed, col.low)));
     }
+    if (buildings) {
+      buildingFeatures_ = static_cast<long long>(buildings->features());
+      buildingsStanding_ = buildings->firstColumnsIn(column0_, column1_);
+    }
   } catch (const InputError& e) {
     error = e.what();
   }
   error = agreedError(comm, error);
   if (!error.empty()) throw InputError(error);
+  long long standing = buildingsStanding_, features = buildingFeatures_;
+  Teuchos::reduceAll(comm, Teuchos::REDUCE_SUM, 1, &standing, &buildingsStanding_);
+  Teuchos::reduceAll(comm, Teuchos::REDUCE_MAX, 1, &features, &buildingFeatures_);
 
   GlobalId mine[3] = {local_.fluid, local_.wall, local_.dummy}, all[3] = {0, 0, 0}, upTo = 0;
   Teuchos::reduceAll(comm, Teuchos::REDUCE_SUM, 3, mine, all);

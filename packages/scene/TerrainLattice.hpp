@@ -18,6 +18,9 @@
 // from k_b up to below the surface elevation eta(x): the surface function
 // given (the Still Water Level, a wave), or the Initial Surface File.
 //
+// Buildings (3D, scene/TerrainBuildings.hpp) raise the bed of the columns
+// inside their footprints to the roof; the same rule then makes their walls.
+//
 // A ring of L columns surrounds the footprint: with Side Walls, its columns'
 // "bed" is Wall Top (a vertical wall L dx thick, by the same rule); without,
 // the bed of the nearest footprint point continues there (solid only), so
@@ -74,7 +77,9 @@ class TerrainLattice {
   const Point<Dim - 1>& footprintUpper() const { return footUpper_; }
   double spacing() const { return dx_; }
 
-  /// Calls emit(position, kind) for this rank's particles in ID order.
+  /// Calls emit(position, kind, building) for this rank's particles in ID
+  /// order; building is the index of the building a solid node belongs to
+  /// (a node of a building's column at or above the ground), else -1.
   template <class Emit>
   void forEachParticle(Emit&& emit) const
   {
@@ -85,10 +90,19 @@ class TerrainLattice {
       for (int a = 0; a + 1 < Dim; ++a) x[a] = h[a];
       for (int k = col.low; k < col.surface; ++k) {
         x[Dim - 1] = level(k);
-        emit(x, k < col.wallFrom ? ParticleKind::Dummy : k < col.bed ? ParticleKind::Wall : ParticleKind::Fluid);
+        const ParticleKind kind = k < col.wallFrom ? ParticleKind::Dummy
+                                  : k < col.bed    ? ParticleKind::Wall
+                                                   : ParticleKind::Fluid;
+        emit(x, kind, kind != ParticleKind::Fluid && k >= col.ground ? col.building : -1);
       }
     }
   }
+
+  /// Buildings over all ranks: the features of the footprint file, and those
+  /// standing on the lattice (the others cover no column centre: smaller than
+  /// a spacing, or outside the footprint). Zero without buildings.
+  long long buildingFeatures() const { return buildingFeatures_; }
+  long long buildingsStanding() const { return buildingsStanding_; }
 
   /// Horizontal centre of global column `c`, and the height of level k.
   Point<Dim - 1> centre(long long c) const;
@@ -96,10 +110,12 @@ class TerrainLattice {
 
  private:
   struct Column {
-    int low = 0;       ///< first solid level
-    int wallFrom = 0;  ///< first Wall level (below: Dummy)
-    int bed = 0;       ///< k_b: first level above the bed (from here: Fluid)
-    int surface = 0;   ///< first level above the fluid (= bed where none)
+    int low = 0;        ///< first solid level
+    int wallFrom = 0;   ///< first Wall level (below: Dummy)
+    int bed = 0;        ///< k_b: first level above the bed (from here: Fluid)
+    int surface = 0;    ///< first level above the fluid (= bed where none)
+    int ground = 0;     ///< first level above the terrain: the bed without a building
+    int building = -1;  ///< the building standing on the column, or -1
   };
 
   double dx_;
@@ -112,6 +128,7 @@ class TerrainLattice {
   Counts local_, global_;
   GlobalId firstId_ = 0;
   Point<Dim> lower_{}, upper_{};
+  long long buildingFeatures_ = 0, buildingsStanding_ = 0;
 };
 
 }  // namespace nami

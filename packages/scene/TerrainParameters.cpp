@@ -66,6 +66,22 @@ void declareTerrainParameters(Teuchos::ParameterList& scene, int dim)
   addBool(t, "Side Walls", false,
           "Close the footprint with vertical walls (Wall Layers thick) on every side, up to Wall Top");
   addNumber(t, "Wall Top", 0.0, -big, big, "Elevation of the side walls' top (m, local); above Still Water Level");
+  auto& b = addSublist(t, "Buildings",
+                       "3D only: buildings extruded from footprint polygons, standing on the bed with a flat roof; "
+                       "their faces and roofs are walls with dummy layers inside (doc/theory.md, Buildings)");
+  addString(b, "File", "",
+            "Footprints: a GeoJSON FeatureCollection of Polygon / MultiPolygon features, or (built with GDAL) any "
+            "vector file OGR reads, in the raster's horizontal coordinates (Offset is subtracted); empty = none");
+  addEnum(b, "Format", "Auto", {"Auto", "GeoJSON", "OGR"},
+          "Format of File; Auto: .geojson and .json are GeoJSON, anything else goes through OGR");
+  addString(b, "Height Property", "height",
+            "Property holding a building's height above its base, the lowest bed under it (raster vertical units, "
+            "times Vertical Scale)");
+  addString(b, "Roof Property", "",
+            "Property holding a roof elevation instead (local = Vertical Scale x value - Offset's last number); it "
+            "wins over the height where a feature has both; empty = heights only");
+  addNumber(b, "Default Height", 0.0, 0.0, big,
+            "Height of a building with neither property (raster vertical units); 0 = every building needs one");
 }
 
 template <int Dim>
@@ -104,6 +120,18 @@ TerrainSettings<Dim> terrainFromParameters(const Teuchos::ParameterList& t)
   s.wallLayers = t.get<int>("Wall Layers");
   s.sideWalls = t.get<bool>("Side Walls");
   s.wallTop = t.get<double>("Wall Top");
+  const auto& b = t.sublist("Buildings");
+  s.buildingsFile = b.get<std::string>("File");
+  s.buildings.format = b.get<std::string>("Format");
+  s.buildings.heightProperty = b.get<std::string>("Height Property");
+  s.buildings.roofProperty = b.get<std::string>("Roof Property");
+  s.buildings.defaultHeight = b.get<double>("Default Height");
+  if (Dim == 2 && !s.buildingsFile.empty())
+    throw InputError("parameter '" + path + "Buildings/File' = '" + s.buildingsFile +
+                     "' in a 2D scene; accepted: buildings in 3D only (Dimension = 3), or no File");
+  if (!s.buildingsFile.empty() && s.buildings.format == "OGR" && !footprintsThroughOgr())
+    throw InputError("parameter '" + path + "Buildings/Format' = 'OGR', but this Nami was built without GDAL; " +
+                     "accepted: GeoJSON, or a build with NAMI_WITH_GDAL");
   const bool deckProfile = Dim == 2 && s.profile == ProfileSource::Deck;
   if (deckProfile) {
     if (s.profileX.size() < 2)

@@ -16,6 +16,7 @@
 #include <Teuchos_ParameterList.hpp>
 
 #include "core/Dimension.hpp"
+#include "structures/BuildingFootprints.hpp"
 
 namespace nami {
 
@@ -38,6 +39,10 @@ struct TerrainSettings {
   int wallLayers = 0;                           ///< 0: as many as fill the kernel support
   bool sideWalls = false;
   double wallTop = 0.0;
+  /// Buildings sublist (3D only): the footprint file (empty: none) and how
+  /// to read it; heights scaled by |Vertical Scale|, roofs as elevations.
+  std::string buildingsFile;
+  FootprintOptions buildings;
 };
 
 /// Declares the "Terrain" sublist of the Scene.
@@ -47,7 +52,8 @@ void declareTerrainParameters(Teuchos::ParameterList& scene, int dim);
 /// the parameter) for a missing File, Crop or Offset of the wrong length, a
 /// crop with its upper corner not above its lower one, a profile whose X do
 /// not increase or whose Z are not as many, a Wall Top not above the Still
-/// Water Level, and an Initial Surface File with a deck profile.
+/// Water Level, an Initial Surface File with a deck profile, and a Buildings
+// File in 2D.
 template <int Dim>
 TerrainSettings<Dim> terrainFromParameters(const Teuchos::ParameterList& terrainList);
 

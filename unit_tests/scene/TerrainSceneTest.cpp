@@ -19,6 +19,7 @@
 #include <Teuchos_UnitTestHarness.hpp>
 
 #include "SceneTestSupport.hpp"
+#include "core/RawMpi.hpp"
 #include "scene/SceneLayout.hpp"
 
 namespace {
@@ -101,16 +102,90 @@ template <int Dim>
 using Node = std::array<long long, Dim>;
 
 // `surface`: the elevation the fluid reaches at a position (the still water level unless given).
+// The buildings of the 3D scene with buildings, local coordinates (the
+// GeoJSON file holds them in raster coordinates):
+//  0: the rectangle [0.33, 0.47] x [0.08, 0.22] on the slope, 0.2 high: its
+//     column centres (0.375 | 0.425, 0.125 | 0.175) have their lowest bed,
+//     -0.3 + 0.175 + 0.0125, at (0.375, 0.125), so its roof is at 0.0875,
+//     above the water;
+//  1: an L over the flat bed, the union of [0.6, 0.78] x [0.02, 0.12] and
+//     [0.6, 0.68] x [0.02, 0.28], roof elevation 0.03 (given, under the
+//     still water), a height given too (the roof wins);
+//  2: the square [0.13, 0.16]^2, between column centres: it stands on none.
+const char* buildingsGeoJson = R"({
+  "type": "FeatureCollection",
+  "crs": {"type": "name", "properties": {"name": "local"}},
+  "features": [
+    {"type": "Feature", "id": "slope", "properties": {"height": 0.2},
+     "geometry": {"type": "Polygon", "coordinates": [[[1000.33, 2000.08], [1000.47, 2000.08], [1000.47, 2000.22],
+                                                     [1000.33, 2000.22], [1000.33, 2000.08]]]}},
+    {"type": "Feature", "id": "ell", "properties": {"height": 5, "roof": 0.03},
+     "geometry": {"type": "Polygon", "coordinates": [[[1000.6, 2000.02], [1000.78, 2000.02], [1000.78, 2000.12],
+                                                     [1000.68, 2000.12], [1000.68, 2000.28], [1000.6, 2000.28]]]}},
+    {"type": "Feature", "properties": {"height": "1.0"},
+     "geometry": {"type": "Polygon", "coordinates": [[[1000.13, 2000.13], [1000.16, 2000.13], [1000.16, 2000.16],
+                                                     [1000.13, 2000.16]]]}}
+  ]
+})";
+
+// The roof over a horizontal position and the building's index, or -infinity and -1.
+double testRoofAt(const Point<3>& x, int& which)
+{
+  auto in = [&](double x0, double x1, double y0, double y1) {
+    return x[0] >= x0 && x[0] <= x1 && x[1] >= y0 && x[1] <= y1;
+  };
+  which = -1;
+  if (in(0.33, 0.47, 0.08, 0.22)) {
+    which = 0;
+    return -0.3 + 0.175 + 0.0125 + 0.2;
+  }
+  if (in(0.6, 0.78, 0.02, 0.12) || in(0.6, 0.68, 0.02, 0.28)) {
+    which = 1;
+    return 0.03;
+  }
+  return -HUGE_VAL;
+}
+
+// 1 + the building of every particle, by ID, over all ranks; empty without the field.
+template <int Dim>
+std::map<GlobalId, int> gatherBuildings(const ParticleSet<Dim>& particles)
+{
+  std::map<GlobalId, int> tags;
+  if (!particles.hasField(fields::building)) return tags;
+  const ConstFieldView b = particles.field(fields::building);
+  std::vector<double> mine;
+  for (int i = 0; i < particles.numOwned(); ++i) {
+    mine.push_back(static_cast<double>(particles.id(i)));
+    mine.push_back(b(i));
+  }
+  MPI_Comm comm = rawMpiComm(*particles.comm());
+  int size = 0, count = static_cast<int>(mine.size());
+  MPI_Comm_size(comm, &size);
+  std::vector<int> counts(size), offsets(size + 1, 0);
+  MPI_Allgather(&count, 1, MPI_INT, counts.data(), 1, MPI_INT, comm);
+  for (int r = 0; r < size; ++r) offsets[r + 1] = offsets[r] + counts[r];
+  std::vector<double> flat(offsets[size]);
+  MPI_Allgatherv(mine.data(), count, MPI_DOUBLE, flat.data(), counts.data(), offsets.data(), MPI_DOUBLE, comm);
+  for (std::size_t k = 0; k < flat.size(); k += 2) tags[static_cast<GlobalId>(flat[k])] = static_cast<int>(flat[k + 1]);
+  return tags;
+}
+
+// `surface`: the elevation the fluid reaches at a position (the still water
+// level unless given); `roofAt`: the buildings (testRoofAt), or none.
 template <int Dim>
 void checkTerrainScene(const Teuchos::ParameterList& given, Teuchos::FancyOStream& out, bool& success,
-                       double (*surface)(const Point<Dim>&) = nullptr)
+                       double (*surface)(const Point<Dim>&) = nullptr,
+                       double (*roofAt)(const Point<Dim>&, int&) = nullptr)
 {
   auto comm = Teuchos::DefaultComm<int>::getComm();
   const Teuchos::ParameterList scene = testing::validatedScene(given, Dim);
   const Kernel<Dim> kernel(KernelType::WendlandC2, 1.5 * dx);
   const double support = kernel.support();
   const SceneLayout<Dim> layout = sceneLayout<Dim>(*comm, scene, kernel);
-  const auto all = testing::gatherScene(*buildScene<Dim>(comm, scene, kernel));
+  const auto particles = buildScene<Dim>(comm, scene, kernel);
+  const auto all = testing::gatherScene(*particles);
+  const auto tags = gatherBuildings(*particles);
+  TEST_EQUALITY(tags.empty(), roofAt == nullptr);
 
   // The footprint [0, 0.8] x [0, 0.3] holds 16 x 6 columns, the walls 3 more on every side.
   const std::array<long long, 2> columns{16, 6};
@@ -137,6 +212,8 @@ void checkTerrainScene(const Teuchos::ParameterList& given, Teuchos::FancyOStrea
   auto aboveBed = [&](const Node<Dim>& n) {
     Point<Dim> x = position(n);
     if (!inFootprint(n) && sideWalls) return x[Dim - 1] >= wallTop;
+    int which = -1;
+    if (roofAt && inFootprint(n) && x[Dim - 1] < roofAt(x, which)) return false;
     for (int a = 0; a + 1 < Dim; ++a) x[a] = std::min(std::max(x[a], 0.0), footprintEnd[a]);
     return position(n)[Dim - 1] >= bedAt<Dim>(x);
   };
@@ -235,6 +312,53 @@ void checkTerrainScene(const Teuchos::ParameterList& given, Teuchos::FancyOStrea
   }
   TEST_EQUALITY_CONST(wrongKind, 0);
 
+  // Nothing deeper than the wall thickness: every solid node lies within
+  // layers dx of a node above the bed.
+  int tooDeep = 0;
+  for (const auto& [node, kind] : occupied) {
+    if (kind == ParticleKind::Fluid) continue;
+    bool near = false;
+    Node<Dim> d{};
+    d.fill(-layers);
+    while (!near) {
+      Node<Dim> s = node;
+      long long r2 = 0;
+      for (int a = 0; a < Dim; ++a) {
+        s[a] += d[a];
+        r2 += d[a] * d[a];
+      }
+      near = r2 <= layers * layers && inGrid(s) && aboveBed(s);
+      int a = 0;
+      while (a < Dim && ++d[a] > layers) d[a++] = -layers;
+      if (a == Dim) break;
+    }
+    tooDeep += !near;
+  }
+  TEST_EQUALITY_CONST(tooDeep, 0);
+
+  // A building's particles: the solid nodes of its columns at or above the
+  // ground (the terrain's bed); every other particle belongs to none.
+  if (roofAt) {
+    std::map<int, int> perBuilding;
+    int wrongTag = 0;
+    for (const auto& row : all.rows) {
+      Node<Dim> n{};
+      for (int a = 0; a + 1 < Dim; ++a) n[a] = std::llround(row.x[a] / dx - 0.5);
+      int which = -1;
+      const bool solid = static_cast<int>(row.kind) != static_cast<int>(ParticleKind::Fluid);
+      if (inFootprint(n)) roofAt(row.x, which);
+      const int expected = solid && which >= 0 && row.x[Dim - 1] >= bedAt<Dim>(row.x) ? which + 1 : 0;
+      const auto it = tags.find(row.id);
+      wrongTag += it == tags.end() || it->second != expected;
+      ++perBuilding[expected];
+    }
+    out << "building particles: " << perBuilding[1] << " and " << perBuilding[2] << "\n";
+    TEST_EQUALITY_CONST(wrongTag, 0);
+    TEST_COMPARE(perBuilding[1], >, 0);
+    TEST_COMPARE(perBuilding[2], >, 0);
+    TEST_EQUALITY_CONST(perBuilding.count(3), 0);
+  }
+
   const ParticleCounts counted = layout.counts();
   out << "layout: " << counted.fluid << " fluid, " << counted.wall << " wall, " << counted.dummy << " dummy\n";
   TEST_EQUALITY(counted.fluid, built.fluid);
@@ -321,6 +445,45 @@ TEUCHOS_UNIT_TEST(TerrainScene, InitialSurfaceRaster3D)
   checkTerrainScene<3>(scene, out, success, [](const Point<3>& x) { return stillWater + surfaceRise(x[0]); });
   std::remove(bed.c_str());
   std::remove(surface.c_str());
+}
+
+TEUCHOS_UNIT_TEST(TerrainScene, BuildingsOnTheRaster3D)
+{
+  const std::string bed = writeRaster();
+  const std::string buildings =
+      "terrain_scene_" + std::to_string(Teuchos::DefaultComm<int>::getComm()->getRank()) + "_buildings.geojson";
+  std::ofstream(buildings) << buildingsGeoJson;
+  Teuchos::ParameterList scene = terrainScene(3, bed);
+  scene.sublist("Terrain").sublist("Buildings").set("File", buildings);
+  scene.sublist("Terrain").sublist("Buildings").set("Roof Property", std::string("roof"));
+  checkTerrainScene<3>(scene, out, success, nullptr, testRoofAt);
+  // The layout tells the run log how many stand.
+  auto comm = Teuchos::DefaultComm<int>::getComm();
+  const Kernel<3> kernel(KernelType::WendlandC2, 1.5 * dx);
+  const SceneLayout<3> layout = sceneLayout<3>(*comm, testing::validatedScene(scene, 3), kernel);
+  TEST_EQUALITY(layout.terrain->buildingFeatures(), 3);
+  TEST_EQUALITY(layout.terrain->buildingsStanding(), 2);
+  bool noted = false;
+  for (const auto& note : layout.notes) noted = noted || has(note, "2 of the 3 buildings");
+  TEST_ASSERT(noted);
+
+  // A roof under the ground is refused, and so is a truncated file; buildings in 2D are.
+  std::ofstream(buildings)
+      << std::string(buildingsGeoJson).replace(std::string(buildingsGeoJson).find("0.03"), 4, "-0.4");
+  const std::string buried = errorOf(3, scene);
+  out << buried << "\n";
+  TEST_ASSERT(has(buried, "'Nami/Scene/Terrain/Buildings/File'") && has(buried, "building 'ell'") &&
+              has(buried, "not above its base"));
+  std::ofstream(buildings) << "{\"type\": \"FeatureCollection\", \"features\": [{\"type\": \"Feature\"";
+  const std::string truncated = errorOf(3, scene);
+  out << truncated << "\n";
+  TEST_ASSERT(has(truncated, "'Nami/Scene/Terrain/Buildings/File'") && has(truncated, "not valid JSON"));
+  Teuchos::ParameterList flat = terrainScene(2, "");
+  flat.sublist("Terrain").sublist("Buildings").set("File", buildings);
+  const std::string twoD = errorOf(2, flat);
+  TEST_ASSERT(has(twoD, "'Nami/Scene/Terrain/Buildings/File'") && has(twoD, "3D only"));
+  std::remove(bed.c_str());
+  std::remove(buildings.c_str());
 }
 
 TEUCHOS_UNIT_TEST(TerrainScene, BadInputNamesTheParameter)

@@ -1,0 +1,11 @@
+set(structures_sources BuildingFootprints.cpp)
+if(NAMI_WITH_GDAL)
+  list(APPEND structures_sources OgrFootprints.cpp)
+endif()
+nami_add_package(structures SOURCES ${structures_sources})
+# Private: no public header includes nlohmann's or GDAL's.
+target_link_libraries(nami_structures PRIVATE nlohmann_json::nlohmann_json)
+if(NAMI_WITH_GDAL)
+  target_link_libraries(nami_structures PRIVATE GDAL::GDAL)
+  target_compile_definitions(nami_structures PRIVATE NAMI_WITH_GDAL)
+endif()
