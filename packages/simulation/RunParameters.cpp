@@ -1,5 +1,7 @@
 #include "simulation/RunParameters.hpp"
 
+#include "inundation/InundationMaps.hpp"
+
 #include <limits>
 
 #include "input/ParameterSpec.hpp"
@@ -120,6 +122,7 @@ void declareRunParameters(Teuchos::ParameterList& valid, int dim)
              "Steps between checkpoints (restart files); 0 = none");
   addInteger(output, "Progress Interval", 200, 1, std::numeric_limits<int>::max(),
              "Steps between progress lines on rank 0");
+  declareInundationMapParameters(output, dim);
 }
 
 }  // namespace nami

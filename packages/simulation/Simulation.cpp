@@ -19,12 +19,14 @@
 #include "core/PeakMemory.hpp"
 #include "input/InputValidation.hpp"
 #include "input/ValueText.hpp"
+#include "inundation/InundationMaps.hpp"
 #include "io/Checkpoint.hpp"
 #include "io/SnapshotWriter.hpp"
 #include "operators/SpongeLayer.hpp"
 #include "operators/SummationDensity.hpp"
 #include "scene/InitialFlow.hpp"
 #include "scene/SceneParameters.hpp"
+#include "scene/TerrainParameters.hpp"
 #include "schemes/SchemeParameters.hpp"
 #include "schemes/SchemeRegistry.hpp"
 #include "simulation/BlowUpCheck.hpp"
@@ -87,6 +89,26 @@ Simulation<Dim>::Simulation(const Teuchos::RCP<const Teuchos::Comm<int>>& comm, 
   sponge_ = checked.sponge;
   const auto& sceneList = input_.sublist("Scene");
   const auto& schemeList = input_.sublist("Scheme");
+  const InundationMapSettings mapSettings =
+      inundationMapsFromParameters(input_.sublist("Output").sublist("Inundation Maps"), Dim);
+  if (mapSettings.cell > 0.0 && schemeName(schemeList) != "None") {
+    // The grid in the terrain's raster coordinates; other scenes' are their own.
+    std::array<double, 2> offset{}, lower{}, upper{};
+    if (checked.scene.terrain) {
+      const TerrainSettings<Dim> terrain = terrainFromParameters<Dim>(sceneList.sublist("Terrain"));
+      for (int a = 0; a + 1 < Dim; ++a) {
+        offset[a] = terrain.offset[a];
+        lower[a] = checked.scene.terrain->footprintLower()[a];
+        upper[a] = checked.scene.terrain->footprintUpper()[a];
+      }
+    } else if (!mapSettings.hasExtent) {
+      throw InputError(
+          "parameter 'Nami/Output/Inundation Maps/Lower Corner' is empty in a scene without terrain; accepted: the "
+          "grid's corners (Lower Corner and Upper Corner), which default to the footprint of a Terrain scene only");
+    }
+    maps_ = std::make_unique<InundationMaps<Dim>>(comm, mapSettings, offset, lower, upper, particleSpacing(sceneList),
+                                                  referenceDensity(sceneList));
+  }
   CheckpointState state;
   if (restartFile.empty()) {
     particles_ = buildScene<Dim>(comm, sceneList, kernel_);
@@ -194,6 +216,12 @@ Simulation<Dim>::Simulation(const Teuchos::RCP<const Teuchos::Comm<int>>& comm, 
         nextSnapshot_ = state.scalars.at("next snapshot");
       }
     }
+    if (maps_ && restarted_) {
+      mapsResumed_ = maps_->resume(outputDirectory_, time_);
+      if (!mapsResumed_)
+        sceneNotes_.push_back("the inundation maps start afresh at t = " + std::to_string(time_) + " s: " +
+                              outputDirectory_ + "/inundation.h5 does not hold this grid at the checkpoint's time");
+    }
   }
   setupSeconds_ = secondsSince(t0);
   setupPeakBytes_ = static_cast<double>(peakResidentBytes());
@@ -283,6 +311,7 @@ void Simulation<Dim>::writeCheckpoint()
     Teuchos::TimeMonitor tm(*Teuchos::TimeMonitor::getNewTimer("Nami: checkpoint"));
     nami::writeCheckpoint(outputDirectory_ + "/" + checkpointFile, *particles_, state);
   }
+  writeMaps();  // a restart from this checkpoint takes the envelopes back
   // A restart begins with a fresh neighbour list; so does the run itself, so
   // that both continue with the same lists and the same bits.
   domain_->rebuild();
@@ -312,6 +341,7 @@ void Simulation<Dim>::timeLoop(std::ostream& log)
                                 : std::numeric_limits<double>::infinity();
   const BlowUpBounds bounds{speedBound, stability.get<double>("Maximum Density Ratio") * rho0};
 
+  if (maps_) maps_->sample(*particles_, time_);
   if (!restarted_) {
     probes_->sample(*particles_, *domain_, kernel_, time_);
     diagnostics_->sample(*particles_, time_);
@@ -390,6 +420,7 @@ void Simulation<Dim>::timeLoop(std::ostream& log)
     }
     if (blowUp.found) {
       if (snapshots_) snapshots_->write(*particles_, time_, step_);
+      writeMaps();
       std::ostringstream os;
       os << "blow-up at step " << step_ << ", t = " << time_ << " s: particle " << blowUp.id << ", " << blowUp.reason
          << (snapshots_ ? "; final snapshot written to " + snapshots_->snapshotPath(step_) : std::string());
@@ -426,6 +457,10 @@ void Simulation<Dim>::timeLoop(std::ostream& log)
       Teuchos::TimeMonitor tm(*Teuchos::TimeMonitor::getNewTimer("Nami: diagnostics"));
       diagnostics_->sample(*particles_, time_);
     }
+    if (maps_) {
+      Teuchos::TimeMonitor tm(*Teuchos::TimeMonitor::getNewTimer("Nami: inundation maps"));
+      maps_->sample(*particles_, time_);
+    }
     if (snapshots_ && time_ >= nextSnapshot_ * (1.0 - 1e-12)) {
       Teuchos::TimeMonitor tm(*Teuchos::TimeMonitor::getNewTimer("Nami: snapshot"));
       snapshots_->write(*particles_, time_, step_);
@@ -445,9 +480,18 @@ void Simulation<Dim>::timeLoop(std::ostream& log)
       log << std::endl;
     }
   }
+  writeMaps();
   totals_.wallSeconds = secondsSince(t0);
   totals_.simulatedTime = time_ - startTime;
   reportSummary(summarize("completed", ""), &log);
+}
+
+template <int Dim>
+void Simulation<Dim>::writeMaps()
+{
+  if (!maps_) return;
+  Teuchos::TimeMonitor tm(*Teuchos::TimeMonitor::getNewTimer("Nami: inundation maps"));
+  maps_->write(outputDirectory_, time_);
 }
 
 template <int Dim>
@@ -722,6 +766,12 @@ void Simulation<Dim>::reportSummary(const RunSummary& summary, std::ostream* log
       for (const auto& f : probes_->files()) out << " " << f;
       out << " " << diagnostics_->fileName() << " summary.json";
       if (snapshots_) out << " " << std::filesystem::path(snapshots_->indexPath()).filename().string() << " (ParaView)";
+      if (maps_) {
+        out << "\n  inundation maps (" << maps_->grid().columns << " x " << maps_->grid().rows << " cells of "
+            << maps_->grid().cell << " m, " << maps_->samples() << " samples" << (mapsResumed_ ? ", resumed" : "")
+            << "):";
+        for (const auto& f : maps_->files()) out << " " << f;
+      }
       out << "\n";
     }
   }

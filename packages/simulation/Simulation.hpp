@@ -34,6 +34,8 @@ template <int Dim>
 class SnapshotWriter;
 class RunDiagnostics;
 class RunSummary;
+template <int Dim>
+class InundationMaps;
 
 struct RunTotals {
   long steps = 0;
@@ -89,6 +91,7 @@ class Simulation {
   void reportParticleBlock(std::ostream& log);
   void timeLoop(std::ostream& log);
   void writeCheckpoint();
+  void writeMaps();
   /// Collective: the figures of the summary; status "completed" or "blow-up".
   RunSummary summarize(const std::string& status, const std::string& message) const;
   /// Collective: writes <output>/summary.json, and prints the summary on `log` when given.
@@ -105,6 +108,8 @@ class Simulation {
   std::unique_ptr<ProbeRecorder<Dim>> probes_;
   std::unique_ptr<SnapshotWriter<Dim>> snapshots_;
   std::unique_ptr<RunDiagnostics> diagnostics_;
+  std::unique_ptr<InundationMaps<Dim>> maps_;  ///< Output/Inundation Maps, when asked for
+  bool mapsResumed_ = false;
   std::string outputDirectory_;
   /// Lattice particles hold the IDs below this, the Extra Fluid Particles
   /// the rest; they do not count for the hydrostatic top and the fluid height.

@@ -222,6 +222,11 @@ add_test(NAME driver_lake_at_rest_2d_ranks
           ${PROJECT_SOURCE_DIR}/inputs/tsunami/lake_at_rest_2d.xml ${scratch}/lake_at_rest_2d
           ${MPIEXEC_EXECUTABLE} ${NAMI_MPIEXEC_FLAGS})
 set_tests_properties(driver_lake_at_rest_2d_ranks PROPERTIES LABELS "driver" PROCESSORS 2 TIMEOUT 600)
+# Inundation maps on the 3D lake at rest and the 2D steady channel, at 1, 2 and 3 ranks.
+add_test(NAME driver_inundation_maps_ranks
+  COMMAND ${NAMI_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/inundation_maps_ranks.py $<TARGET_FILE:nami>
+          ${PROJECT_SOURCE_DIR} ${scratch}/inundation_maps ${MPIEXEC_EXECUTABLE} ${NAMI_MPIEXEC_FLAGS})
+set_tests_properties(driver_inundation_maps_ranks PROPERTIES LABELS "driver" PROCESSORS 2 TIMEOUT 600)
 nami_add_parallel_input_error_test(terrain_outside_domain ${decks}/terrain_outside_domain.xml
   "Nami/Domain: 'Lower Corner' and 'Upper Corner' on axis 1" "do not hold the terrain scene"
   "-0.45 to" "accepted: a Domain holding it")
