@@ -246,11 +246,17 @@ void InundationMaps<Dim>::write(const std::string& directory, double time) const
 }
 
 template <int Dim>
+void InundationMaps<Dim>::writeState(const std::string& directory, double time) const
+{
+  writeMapsHdf5(directory + "/inundation_state.h5", "", grid_, layers(), time, rawMpiComm(*comm_));
+}
+
+template <int Dim>
 bool InundationMaps<Dim>::resume(const std::string& directory, double time)
 {
   std::vector<MapLayer> read = layers();
   double written = 0.0;
-  if (!readMapsHdf5(directory + "/inundation.h5", grid_, read, written, rawMpiComm(*comm_))) return false;
+  if (!readMapsHdf5(directory + "/inundation_state.h5", grid_, read, written, rawMpiComm(*comm_))) return false;
   if (std::abs(written - time) > 1e-12 * std::max(1.0, std::abs(time))) return false;
   maxDepth_ = read[0].values;
   maxSpeed_ = read[1].values;

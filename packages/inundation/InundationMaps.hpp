@@ -75,9 +75,12 @@ class InundationMaps {
   /// Collective: inundation.h5 and inundation.xmf (every map and the first
   /// sample's depth), and the .asc / .tif file of each map the settings ask for.
   void write(const std::string& directory, double time) const;
-  /// Collective: takes the envelopes of `directory`/inundation.h5 back when
-  /// it holds this grid at `time` (a restart from a checkpoint written with
-  /// them); false, and the envelopes start afresh, otherwise.
+  /// Collective: the envelopes as they stand, for a restart, in
+  /// `directory`/inundation_state.h5 (written beside each checkpoint).
+  void writeState(const std::string& directory, double time) const;
+  /// Collective: takes the envelopes of `directory`/inundation_state.h5 back
+  /// when it holds this grid at `time` (a restart from the checkpoint written
+  /// with it); false, and the envelopes start afresh, otherwise.
   bool resume(const std::string& directory, double time);
   /// File names write() makes, relative to the directory.
   std::vector<std::string> files() const;

@@ -93,6 +93,7 @@ void writeMapsHdf5(const std::string& h5Path, const std::string& xmfPath, const 
                         static_cast<hsize_t>(grid.columns));
   });
   publish(tmp, h5Path, comm);
+  if (xmfPath.empty()) return;
   int rank = 0;
   MPI_Comm_rank(comm, &rank);
   std::string error;

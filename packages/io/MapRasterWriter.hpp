@@ -34,7 +34,7 @@ struct MapLayer {
 MapRaster shareMapRows(MapRaster grid, MPI_Comm comm);
 
 /// Collective. Writes `h5Path` (every layer, and the double attribute "time")
-/// and the XDMF file `xmfPath` naming it relative to its own folder. Throws
+/// and, unless it is empty, the XDMF file `xmfPath` naming it relative to its own folder. Throws
 /// std::runtime_error on every rank when any rank fails.
 void writeMapsHdf5(const std::string& h5Path, const std::string& xmfPath, const MapRaster& grid,
                    const std::vector<MapLayer>& layers, double time, MPI_Comm comm);

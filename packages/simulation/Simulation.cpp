@@ -219,8 +219,9 @@ Simulation<Dim>::Simulation(const Teuchos::RCP<const Teuchos::Comm<int>>& comm, 
     if (maps_ && restarted_) {
       mapsResumed_ = maps_->resume(outputDirectory_, time_);
       if (!mapsResumed_)
-        sceneNotes_.push_back("the inundation maps start afresh at t = " + std::to_string(time_) + " s: " +
-                              outputDirectory_ + "/inundation.h5 does not hold this grid at the checkpoint's time");
+        sceneNotes_.push_back("the inundation maps start afresh at t = " + std::to_string(time_) +
+                              " s: " + outputDirectory_ +
+                              "/inundation_state.h5 does not hold this grid at the checkpoint's time");
     }
   }
   setupSeconds_ = secondsSince(t0);
@@ -311,7 +312,8 @@ void Simulation<Dim>::writeCheckpoint()
     Teuchos::TimeMonitor tm(*Teuchos::TimeMonitor::getNewTimer("Nami: checkpoint"));
     nami::writeCheckpoint(outputDirectory_ + "/" + checkpointFile, *particles_, state);
   }
-  writeMaps();  // a restart from this checkpoint takes the envelopes back
+  if (maps_) maps_->writeState(outputDirectory_, time_);  // a restart from this checkpoint takes them back
+  writeMaps();
   // A restart begins with a fresh neighbour list; so does the run itself, so
   // that both continue with the same lists and the same bits.
   domain_->rebuild();

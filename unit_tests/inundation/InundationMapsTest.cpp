@@ -232,6 +232,7 @@ void checkFiles(Teuchos::FancyOStream& out, bool& success)
   comm->barrier();
   const InundationMaps<Dim> maps = sampledMaps<Dim>(comm);
   maps.write(dir, 1.0);
+  maps.writeState(dir, 1.0);
   // Every rank reads the whole small file back and checks its own rows.
   std::ifstream asc(dir + "/max_depth.asc");
   std::string key;
@@ -285,7 +286,7 @@ void checkFiles(Teuchos::FancyOStream& out, bool& success)
   }
 #endif
 
-  // The HDF5 file gives the envelopes back to a restarted run at its time, not at another.
+  // The state file gives the envelopes back to a restarted run at its time, not at another.
   InundationMapSettings s;
   s.cell = cell;
   s.hasExtent = true;

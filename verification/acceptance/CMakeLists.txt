@@ -144,7 +144,7 @@ set_tests_properties(acceptance_piston_restart_continues PROPERTIES PROCESSORS 3
 # at d/dx = 10: 20 s of EISPH hold the depth (check_inflow_channel.py); EISPH
 # and WCSPH to the bit at 1-3 ranks and EISPH across a restart over 1200
 # steps, in which 6 columns enter and leave (creation, hand-over, deferred
-# discards).
+# discards), with its inundation maps.
 set(inflow_channel --set "Scene/Particle Spacing=0.01"
     "--set=Boundaries/Inflow/Series File=${inputs}/tsunami/inflow_channel_current.txt"
     "--set=Boundaries/Open Outlet/Series File=${inputs}/tsunami/inflow_channel_current.txt")
@@ -164,7 +164,9 @@ foreach(scheme EISPH WCSPH)
 endforeach()
 add_test(NAME acceptance_inflow_channel_restart_continues
   COMMAND ${here}/restart_continues.sh $<TARGET_FILE:nami> ${inputs}/tsunami/inflow_channel_2d.xml
-          ${runs}/inflow_channel_restart ${MPIEXEC_EXECUTABLE} ${NAMI_MPIEXEC_FLAGS} -- ${inflow_channel})
+          ${runs}/inflow_channel_restart ${MPIEXEC_EXECUTABLE} ${NAMI_MPIEXEC_FLAGS} -- ${inflow_channel}
+          "--set=Output/Inundation Maps/Cell Size=0.04" "--set=Output/Inundation Maps/Lower Corner={0.2}"
+          "--set=Output/Inundation Maps/Upper Corner={1.8}")
 set_tests_properties(acceptance_inflow_channel_restart_continues PROPERTIES PROCESSORS 3 LABELS acceptance
                      TIMEOUT 900)
 

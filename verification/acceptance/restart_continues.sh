@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # A run restarted from a checkpoint, on another rank count, continues to the
-# same sensor series as the uninterrupted run (EISPH and WCSPH: to the bit).
+# same sensor series and inundation maps (where the deck asks for them) as the
+# uninterrupted run (EISPH and WCSPH: to the bit).
 #   restart_continues.sh NAMI DECK WORKDIR MPIEXEC [MPI FLAGS...] [-- NAMI OPTIONS...]
 set -eu
 nami=$1 deck=$2 work=$3 mpiexec=$4
@@ -24,5 +25,15 @@ done
 for f in "${series[@]}"; do
   cmp "$work/whole/$f" "$work/restarted/$f" || { echo "FAIL: $f differs after the restart"; exit 1; }
 done
-echo "restart at step 800 on 3 ranks reproduces ${series[*]}, $(wc -l < "$work/whole/${series[0]}") rows, to the bit"
+maps=()  # the inundation maps, where the deck asks for them
+for f in "$work"/whole/*.asc; do
+  [ -f "$f" ] && maps+=("$(basename "$f")")
+done
+for f in "${maps[@]}"; do
+  cmp "$work/whole/$f" "$work/restarted/$f" || { echo "FAIL: the map $f differs after the restart"; exit 1; }
+done
+[ ${#maps[@]} -eq 0 ] || grep -q "resumed" "$work/restarted.log" ||
+  { echo "FAIL: the restarted run did not take the inundation maps back"; exit 1; }
+echo "restart at step 800 on 3 ranks reproduces ${series[*]}, $(wc -l < "$work/whole/${series[0]}") rows," \
+  "${#maps[@]} inundation maps, to the bit"
 echo PASS
