@@ -1,3 +1,4 @@
 nami_add_package(probes
-  SOURCES ProbeContributions.cpp PressureProbes.cpp RunUp.cpp TsunamiGauges.cpp WaterLevelGauges.cpp ProbeSeries.cpp
-  DEPENDS Nami::neighbors)
+  SOURCES BuildingForces.cpp ProbeContributions.cpp PressureProbes.cpp RunUp.cpp TsunamiGauges.cpp WaterLevelGauges.cpp
+          ProbeSeries.cpp
+  DEPENDS Nami::neighbors Nami::operators)

@@ -124,4 +124,14 @@ long long TerrainBuildings::firstColumnsIn(long long owned0, long long owned1) c
   return n;
 }
 
+std::vector<std::pair<long long, std::string>> TerrainBuildings::idsOfFirstColumnsIn(long long owned0,
+                                                                                     long long owned1) const
+{
+  std::vector<std::pair<long long, std::string>> ids;
+  for (const Placed& b : placed_)
+    if (b.columns.front() >= owned0 && b.columns.front() < owned1)
+      ids.emplace_back(static_cast<long long>(b.footprint.index), b.footprint.id);
+  return ids;
+}
+
 }  // namespace nami

@@ -13,6 +13,7 @@
 // all their columns: every rank that sees a building finds the same base.
 #include <functional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "scene/TerrainParameters.hpp"
@@ -58,6 +59,8 @@ class TerrainBuildings {
   /// ranges, the buildings standing on the lattice.
   std::size_t features() const { return features_; }
   long long firstColumnsIn(long long owned0, long long owned1) const;
+  /// Index and id of those buildings.
+  std::vector<std::pair<long long, std::string>> idsOfFirstColumnsIn(long long owned0, long long owned1) const;
 
  private:
   struct Placed {

@@ -9,6 +9,7 @@
 #include <Teuchos_CommHelpers.hpp>
 
 #include "core/AgreedError.hpp"
+#include "core/RawMpi.hpp"
 #include "input/InputValidation.hpp"
 #include "input/ValueText.hpp"
 #include "scene/TerrainBed.hpp"
@@ -43,6 +44,30 @@ std::vector<Neighbour> neighbourhood(int dim, int layers)
       n.push_back({di, dj, static_cast<int>(std::floor(std::sqrt(static_cast<double>(layers * layers - r2)) + 1e-9))});
     }
   return n;
+}
+
+// Every rank's (index, id) pairs on every rank, by index (ids hold no line break).
+std::vector<std::pair<long long, std::string>> allBuildingIds(
+    const Teuchos::Comm<int>& comm, const std::vector<std::pair<long long, std::string>>& mine)
+{
+  std::string text;
+  for (const auto& [index, id] : mine) text += std::to_string(index) + " " + id + "\n";
+  const MPI_Comm raw = rawMpiComm(comm);
+  int size = 1, length = static_cast<int>(text.size());
+  MPI_Comm_size(raw, &size);
+  std::vector<int> lengths(static_cast<std::size_t>(size)), offsets(static_cast<std::size_t>(size) + 1, 0);
+  MPI_Allgather(&length, 1, MPI_INT, lengths.data(), 1, MPI_INT, raw);
+  for (int r = 0; r < size; ++r) offsets[r + 1] = offsets[r] + lengths[r];
+  std::string all(static_cast<std::size_t>(offsets[size]), '\0');
+  MPI_Allgatherv(text.data(), length, MPI_CHAR, all.data(), lengths.data(), offsets.data(), MPI_CHAR, raw);
+  std::vector<std::pair<long long, std::string>> ids;
+  for (std::size_t at = 0; at < all.size();) {
+    const std::size_t space = all.find(' ', at), end = all.find('\n', at);
+    ids.emplace_back(std::stoll(all.substr(at, space - at)), all.substr(space + 1, end - space - 1));
+    at = end + 1;
+  }
+  std::sort(ids.begin(), ids.end());
+  return ids;
 }
 }  // namespace
 
@@ -196,6 +221,7 @@ TerrainLattice<Dim>::TerrainLattice(const Teuchos::Comm<int>& comm, const Terrai
     if (buildings) {
       buildingFeatures_ = static_cast<long long>(buildings->features());
       buildingsStanding_ = buildings->firstColumnsIn(column0_, column1_);
+      buildingIds_ = buildings->idsOfFirstColumnsIn(column0_, column1_);
     }
   } catch (const InputError& e) {
     error = e.what();
@@ -205,6 +231,7 @@ TerrainLattice<Dim>::TerrainLattice(const Teuchos::Comm<int>& comm, const Terrai
   long long standing = buildingsStanding_, features = buildingFeatures_;
   Teuchos::reduceAll(comm, Teuchos::REDUCE_SUM, 1, &standing, &buildingsStanding_);
   Teuchos::reduceAll(comm, Teuchos::REDUCE_MAX, 1, &features, &buildingFeatures_);
+  if (buildingsStanding_ > 0) buildingIds_ = allBuildingIds(comm, buildingIds_);
 
   GlobalId mine[3] = {local_.fluid, local_.wall, local_.dummy}, all[3] = {0, 0, 0}, upTo = 0;
   Teuchos::reduceAll(comm, Teuchos::REDUCE_SUM, 3, mine, all);

@@ -32,6 +32,8 @@
 // in a column k upwards (Dummy, Wall, Fluid), from an exclusive scan of the
 // ranks' counts: the same at any rank count.
 #include <functional>
+#include <string>
+#include <utility>
 #include <vector>
 
 #include <Teuchos_Comm.hpp>
@@ -103,6 +105,8 @@ class TerrainLattice {
   /// a spacing, or outside the footprint). Zero without buildings.
   long long buildingFeatures() const { return buildingFeatures_; }
   long long buildingsStanding() const { return buildingsStanding_; }
+  /// The standing buildings' indices (in the file) and ids, by index, on every rank.
+  const std::vector<std::pair<long long, std::string>>& buildingIds() const { return buildingIds_; }
 
   /// Horizontal centre of global column `c`, and the height of level k.
   Point<Dim - 1> centre(long long c) const;
@@ -129,6 +133,7 @@ class TerrainLattice {
   GlobalId firstId_ = 0;
   Point<Dim> lower_{}, upper_{};
   long long buildingFeatures_ = 0, buildingsStanding_ = 0;
+  std::vector<std::pair<long long, std::string>> buildingIds_;
 };
 
 }  // namespace nami

@@ -4,6 +4,7 @@
 #include <limits>
 
 #include "input/InputValidation.hpp"
+#include "probes/BuildingForces.hpp"
 #include "probes/PressureProbes.hpp"
 #include "probes/ProbeSeries.hpp"
 #include "probes/RunUp.hpp"
@@ -142,7 +143,7 @@ std::unique_ptr<RunUp<Dim>> runUpFromParameters(const Teuchos::ParameterList& pr
 
 template <int Dim>
 ProbeRecorder<Dim>::ProbeRecorder(const Teuchos::ParameterList& probesList, double dx, double rho0, double gravity,
-                                  double referenceHeight)
+                                  double referenceHeight, const BuildingForceSetup& buildings)
     : pressure_(pressureProbesFromParameters<Dim>(probesList, dx)),
       levels_(waterLevelGaugesFromParameters<Dim>(probesList)),
       tsunami_(tsunamiGaugesFromParameters<Dim>(probesList, dx)),
@@ -152,6 +153,13 @@ ProbeRecorder<Dim>::ProbeRecorder(const Teuchos::ParameterList& probesList, doub
       height_(referenceHeight),
       interval_(probesList.get<double>("Sample Interval"))
 {
+  if (!buildings.buildings.empty() && probesList.sublist("Building Forces").get<bool>("Enabled")) {
+    buildingSetup_ = buildings;
+    forces_ = std::make_unique<BuildingForces<Dim>>(static_cast<int>(buildings.indices), buildings.gradientScale,
+                                                    buildings.nu, buildings.eta2, buildings.forceUnit);
+    peakForce_.assign(buildings.buildings.size(), 0.0);
+    peakTime_.assign(buildings.buildings.size(), 0.0);
+  }
 }
 
 template <int Dim>
@@ -186,6 +194,16 @@ void ProbeRecorder<Dim>::open(const std::string& directory, const Teuchos::RCP<c
     runUpSeries_ = start("runup.csv", cols);
     runUpMaxima_.assign(runUp_->names().size(), -std::numeric_limits<double>::infinity());
   }
+  if (forces_) {
+    std::vector<std::string> cols{"t*sqrt(g/H)"};
+    const char* axes = Dim == 3 ? "xyz" : "xz";
+    for (const auto& [index, id] : buildingSetup_.buildings) {
+      for (int a = 0; a < Dim; ++a) cols.push_back(id + " F" + axes[a] + "[N]");
+      for (int a = 0; a < Dim; ++a) cols.push_back(id + " viscous F" + axes[a] + "[N]");
+      for (int a = 0; a < 3; ++a) cols.push_back(id + " M" + "xyz"[a] + "[N m]");
+    }
+    forceSeries_ = start("building_forces.csv", cols);
+  }
 }
 
 template <int Dim>
@@ -196,6 +214,7 @@ std::vector<std::string> ProbeRecorder<Dim>::files() const
   if (levels_) f.push_back("water_levels.csv");
   if (tsunami_) f.push_back("tsunami_gauges.csv");
   if (runUp_) f.push_back("runup.csv");
+  if (forces_) f.push_back("building_forces.csv");
   return f;
 }
 
@@ -207,6 +226,18 @@ std::vector<std::pair<std::string, double>> ProbeRecorder<Dim>::runUpMaxima() co
   const auto names = runUp_->names();
   for (std::size_t t = 0; t < names.size(); ++t)
     out.emplace_back(Dim == 2 ? std::string("max run-up") : "max run-up " + names[t], runUpMaxima_[t]);
+  return out;
+}
+
+template <int Dim>
+std::vector<std::pair<std::string, double>> ProbeRecorder<Dim>::buildingForcePeaks() const
+{
+  std::vector<std::pair<std::string, double>> out;
+  for (std::size_t b = 0; b < peakForce_.size(); ++b) {
+    const std::string name = "building " + buildingSetup_.buildings[b].second;
+    out.emplace_back(name + ": peak horizontal force", peakForce_[b]);
+    out.emplace_back(name + ": peak at t", peakTime_[b]);
+  }
   return out;
 }
 
@@ -241,6 +272,24 @@ void ProbeRecorder<Dim>::sample(const ParticleSet<Dim>& particles, ParticleDomai
       if (readings[t].elevation > runUpMaxima_[t]) runUpMaxima_[t] = readings[t].elevation;
     }
     runUpSeries_->record(time, row);
+  }
+  if (forces_ && forceSeries_->due(time)) {
+    domain.updateGhosts({fields::position, fields::velocity, fields::pressure, fields::density});
+    const auto all = forces_->measure(particles, domain.neighbors(), kernel);
+    std::vector<double> row{time * timeScale_};
+    for (std::size_t b = 0; b < buildingSetup_.buildings.size(); ++b) {
+      const BuildingForce<Dim>& f = all[static_cast<std::size_t>(buildingSetup_.buildings[b].first)];
+      for (int a = 0; a < Dim; ++a) row.push_back(f.pressure[a] + f.viscous[a]);
+      row.insert(row.end(), f.viscous.begin(), f.viscous.end());
+      row.insert(row.end(), f.moment.begin(), f.moment.end());
+      double horizontal = 0.0;
+      for (int a = 0; a + 1 < Dim; ++a) horizontal += std::pow(f.pressure[a] + f.viscous[a], 2);
+      if (std::sqrt(horizontal) > peakForce_[b]) {
+        peakForce_[b] = std::sqrt(horizontal);
+        peakTime_[b] = time;
+      }
+    }
+    forceSeries_->record(time, row);
   }
 }
 

@@ -24,6 +24,8 @@ template <int Dim>
 class RunUp;
 template <int Dim>
 class TsunamiGauges;
+template <int Dim>
+class BuildingForces;
 
 /// The pressure sensors of a validated "Probes" sublist (normals normalised),
 /// or null when it names none. Throws InputError for Positions or Normals of
@@ -47,13 +49,21 @@ std::unique_ptr<TsunamiGauges<Dim>> tsunamiGaugesFromParameters(const Teuchos::P
 template <int Dim>
 std::unique_ptr<RunUp<Dim>> runUpFromParameters(const Teuchos::ParameterList& probesList, double dx);
 
+/// What the building forces need from the run (BuildingForces.hpp): the
+/// standing buildings' indices and ids, and the scheme's pair constants.
+struct BuildingForceSetup {
+  std::vector<std::pair<long long, std::string>> buildings;  ///< by index; none: no forces
+  long long indices = 0;                                     ///< building indices in the file (features)
+  double gradientScale = 1.0, nu = 0.0, eta2 = 0.0, forceUnit = 1.0;
+};
+
 template <int Dim>
 class ProbeRecorder {
  public:
   /// Reads and checks the probes; throws InputError for inconsistent sensor
   /// or gauge lists. Writes nothing.
   ProbeRecorder(const Teuchos::ParameterList& probesList, double dx, double rho0, double gravity,
-                double referenceHeight);
+                double referenceHeight, const BuildingForceSetup& buildings = {});
   ~ProbeRecorder();
 
   /// Starts the CSV series in `directory` or, for a restarted run
@@ -69,6 +79,9 @@ class ProbeRecorder {
   /// "max run-up" (2D) or "max run-up <transect>" (3D) with the highest
   /// run-up sampled so far (m); empty without the run-up probe.
   std::vector<std::pair<std::string, double>> runUpMaxima() const;
+  /// Per building: "building <id>: peak horizontal force" (N) and "... at t" (s),
+  /// over this run's samples; empty without building forces.
+  std::vector<std::pair<std::string, double>> buildingForcePeaks() const;
 
  private:
   std::unique_ptr<PressureProbes<Dim>> pressure_;
@@ -80,6 +93,10 @@ class ProbeRecorder {
   std::unique_ptr<RunUp<Dim>> runUp_;
   std::unique_ptr<ProbeSeries> runUpSeries_;
   std::vector<double> runUpMaxima_;
+  BuildingForceSetup buildingSetup_;
+  std::unique_ptr<BuildingForces<Dim>> forces_;
+  std::unique_ptr<ProbeSeries> forceSeries_;
+  std::vector<double> peakForce_, peakTime_;
   double pressureScale_;  // rho g H
   double timeScale_;      // sqrt(g / H)
   double height_;         // H

@@ -194,8 +194,19 @@ Simulation<Dim>::Simulation(const Teuchos::RCP<const Teuchos::Comm<int>>& comm, 
         throw InputError("parameter 'Nami/Output/Snapshot Fields' names '" + name + "', not a field of this run; " +
                          "accepted: " + accepted);
       }
+    BuildingForceSetup buildingForces;
+    if (checked.scene.terrain && checked.scene.terrain->buildingsStanding() > 0) {
+      const double dx = particleSpacing(sceneList);
+      buildingForces.buildings = checked.scene.terrain->buildingIds();
+      buildingForces.indices = checked.scene.terrain->buildingFeatures();
+      buildingForces.gradientScale = 1.0 / latticeGradientMoment(kernel_, dx);
+      buildingForces.nu = input_.sublist("Physics").get<double>("Kinematic Viscosity");
+      const double h = kernel_.smoothingLength();
+      buildingForces.eta2 = schemeList.get<double>("Eta Squared Factor") * h * h;
+      buildingForces.forceUnit = rho0 * g * std::pow(dx, Dim);
+    }
     probes_ = std::make_unique<ProbeRecorder<Dim>>(probesList, particleSpacing(input_.sublist("Scene")), rho0, g,
-                                                   referenceHeight_);
+                                                   referenceHeight_, buildingForces);
     // Only now, with the whole input valid and the scene built, is anything written.
     outputDirectory_ = output.get<std::string>("Directory");
     createOutputDirectory(*comm, outputDirectory_);
@@ -705,6 +716,7 @@ RunSummary Simulation<Dim>::summarize(const std::string& status, const std::stri
     s.set(name + ": buffer particles", static_cast<long>(b->bufferParticles(*particles_)));
   }
   for (const auto& [key, value] : probes_->runUpMaxima()) s.set(key, value);
+  for (const auto& [key, value] : probes_->buildingForcePeaks()) s.set(key, value);
   s.set("mean solver iterations", static_cast<double>(totals_.solverIterations) / static_cast<double>(steps));
   s.set("max solver iterations", static_cast<long>(totals_.maxSolverIterations));
   return s;

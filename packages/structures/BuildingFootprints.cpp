@@ -56,6 +56,8 @@ Footprint assembleFootprint(std::size_t index, std::string id, std::vector<std::
   Footprint f;
   f.index = index;
   f.id = id.empty() ? "feature " + std::to_string(index) : std::move(id);
+  for (char& c : f.id)  // ids name CSV columns and log lines
+    if (c == ',' || c == '\n' || c == '\r') c = '_';
   f.lower = {HUGE_VAL, HUGE_VAL};
   f.upper = {-HUGE_VAL, -HUGE_VAL};
   for (auto& ring : rings) {

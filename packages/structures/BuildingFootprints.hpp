@@ -29,7 +29,8 @@ using PlanePoint = std::array<double, 2>;
 
 struct Footprint {
   std::size_t index = 0;  ///< position among the file's features (0-based): the building's number
-  std::string id;         ///< the feature's id (GeoJSON "id", OGR FID), or "feature <index>"
+  std::string
+      id;  ///< the feature's id (GeoJSON "id", OGR FID), or "feature <index>"; commas and line breaks become '_'
   /// Every ring of every part, exterior and holes alike, each closed
   /// implicitly (a repeated first point is dropped). Inside is the even-odd rule
   /// over all of them.
