@@ -40,5 +40,8 @@ if(NAMI_WITH_GDAL AND NOT GDAL_FOUND)
 endif()
 message(STATUS "GDAL terrain rasters and building footprints: ${NAMI_WITH_GDAL}")
 
+# zlib compresses the PNG pictures of the inundation maps (packages/io).
+find_package(ZLIB REQUIRED)
+
 # nlohmann/json parses GeoJSON building footprints (packages/structures), header-only.
 find_package(nlohmann_json 3 REQUIRED)

@@ -16,7 +16,7 @@ packages=(
   libhdf5-openmpi-dev
   libboost-dev libboost-program-options-dev libboost-filesystem-dev
   python3 python3-numpy python3-matplotlib python3-h5py
-  libgdal-dev nlohmann-json3-dev
+  libgdal-dev nlohmann-json3-dev zlib1g-dev
   clang-format
 )
 

@@ -150,6 +150,8 @@ OpenBoundaryChanges<Dim> OpenBoundary<Dim>::update(ParticleSet<Dim>& particles, 
   const FieldView buffer = particles.field(fields::openBoundary);
   const FieldView rest = particles.field(fields::openBoundaryRest);
   const FieldView acceleration = particles.field(fields::wallAcceleration);
+  // Water flows from the buffer into the fluid: the lattice is kept full, layer by layer.
+  const bool feeding = settings_.side * settings_.series->velocity(t) > 0.0;
   GlobalId local[4] = {0, 0, 0, 0};  // handed to the fluid, taken from it, discarded, of which now
   for (int i = 0; i < particles.numOwned(); ++i) {
     if (buffer(i) == -label) {
@@ -175,12 +177,14 @@ OpenBoundaryChanges<Dim> OpenBoundary<Dim>::update(ParticleSet<Dim>& particles, 
     } else if (kind(i) == fluidKind) {
       const double xi = xiOf(x(i, axis));
       if (xi < 0.0 && xi >= -L - 0.5 * dx && insideLateral(x, i)) {
-        // It joins the buffer, and is discarded at once when above the surface.
+        // It joins the buffer, and is discarded at once when above the
+        // surface, or when the buffer feeds the fluid: its lattice layers are
+        // there already, and the particle would sit on one of them.
         kind(i) = dummyKind;
         buffer(i) = label;
         rest(i) = x(i, axis) - X;
         ++local[1];
-        if (x(i, vertical) > surface + 0.5 * dx) {
+        if (x(i, vertical) > surface + 0.5 * dx || feeding) {
           out.discard.push_back(particles.id(i));
           ++local[2];
           ++local[3];

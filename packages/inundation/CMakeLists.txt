@@ -1,1 +1,1 @@
-nami_add_package(inundation SOURCES InundationMaps.cpp DEPENDS Nami::core Nami::io Nami::input)
+nami_add_package(inundation SOURCES DepthPicture.cpp InundationMaps.cpp DEPENDS Nami::core Nami::io Nami::input)

@@ -11,6 +11,7 @@
 #include "input/InputValidation.hpp"
 #include "input/ParameterSpec.hpp"
 #include "input/ValueText.hpp"
+#include "inundation/DepthPicture.hpp"
 
 namespace nami {
 
@@ -133,12 +134,49 @@ InundationMaps<Dim>::InundationMaps(const Teuchos::RCP<const Teuchos::Comm<int>>
   maxFlux_.assign(cells, 0.0);
   arrival_.assign(cells, nan);
   initialDepth_.assign(cells, 0.0);
+  building_.assign(cells, 0);
+}
+
+template <int Dim>
+void InundationMaps<Dim>::findBuildings(const ParticleSet<Dim>& particles)
+{
+  buildingsFound_ = true;
+  if (!particles.hasField(fields::building)) return;
+  const MPI_Comm comm = rawMpiComm(*comm_);
+  int size = 1;
+  MPI_Comm_size(comm, &size);
+  const ConstFieldView x = particles.field(fields::position), tag = particles.field(fields::building);
+  std::vector<std::vector<long long>> out(static_cast<std::size_t>(size));
+  std::vector<long long> cells;
+  for (int i = 0; i < particles.numOwned(); ++i) {
+    if (tag(i) <= 0.0) continue;
+    const long long ci = static_cast<long long>(std::floor((x(i, 0) - localLower_[0]) / grid_.cell));
+    const long long cj = Dim == 3 ? static_cast<long long>(std::floor((x(i, 1) - localLower_[1]) / grid_.cell)) : 0;
+    if (ci >= 0 && ci < grid_.columns && cj >= 0 && cj < grid_.rows) cells.push_back(cj * grid_.columns + ci);
+  }
+  std::sort(cells.begin(), cells.end());
+  cells.erase(std::unique(cells.begin(), cells.end()), cells.end());
+  for (long long c : cells)
+    out[static_cast<std::size_t>(((c / grid_.columns + 1) * size - 1) / grid_.rows)].push_back(c);
+  std::vector<int> sendCounts(size), recvCounts(size), sendOffsets(size + 1, 0), recvOffsets(size + 1, 0);
+  for (int r = 0; r < size; ++r) sendCounts[r] = static_cast<int>(out[static_cast<std::size_t>(r)].size());
+  MPI_Alltoall(sendCounts.data(), 1, MPI_INT, recvCounts.data(), 1, MPI_INT, comm);
+  for (int r = 0; r < size; ++r) {
+    sendOffsets[r + 1] = sendOffsets[r] + sendCounts[r];
+    recvOffsets[r + 1] = recvOffsets[r] + recvCounts[r];
+  }
+  std::vector<long long> send, recv(static_cast<std::size_t>(recvOffsets[size]));
+  for (const auto& o : out) send.insert(send.end(), o.begin(), o.end());
+  MPI_Alltoallv(send.data(), sendCounts.data(), sendOffsets.data(), MPI_LONG_LONG, recv.data(), recvCounts.data(),
+                recvOffsets.data(), MPI_LONG_LONG, comm);
+  for (long long c : recv) building_[static_cast<std::size_t>(c - grid_.firstRow * grid_.columns)] = 1;
 }
 
 template <int Dim>
 void InundationMaps<Dim>::sample(const ParticleSet<Dim>& particles, double time)
 {
   if (samples_ > 0 && settings_.interval > 0.0 && time < nextSample_ * (1.0 - 1e-12)) return;
+  if (!buildingsFound_) findBuildings(particles);
   constexpr int H = Dim - 1;    // horizontal components
   constexpr int width = 3 + H;  // cell, volume, mass, momentum
   const MPI_Comm comm = rawMpiComm(*comm_);
@@ -243,6 +281,7 @@ void InundationMaps<Dim>::write(const std::string& directory, double time) const
       writeEsriAsciiMap(directory + "/" + all[k].name + ".asc", grid_, all[k].values, nodata, comm);
     if (settings_.geoTiff) writeGeoTiffMap(directory + "/" + all[k].name + ".tif", grid_, all[k].values, nodata, comm);
   }
+  writeDepthPicture(directory + "/max_depth.png", grid_, maxDepth_, building_, wetDepth_, comm);
 }
 
 template <int Dim>
@@ -270,7 +309,7 @@ bool InundationMaps<Dim>::resume(const std::string& directory, double time)
 template <int Dim>
 std::vector<std::string> InundationMaps<Dim>::files() const
 {
-  std::vector<std::string> f{"inundation.h5", "inundation.xmf"};
+  std::vector<std::string> f{"inundation.h5", "inundation.xmf", "max_depth.png"};
   for (const auto& l : layers()) {
     if (l.name == "initial_depth") continue;
     if (settings_.esriAscii) f.push_back(l.name + ".asc");

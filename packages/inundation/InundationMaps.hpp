@@ -73,7 +73,8 @@ class InundationMaps {
   void sample(const ParticleSet<Dim>& particles, double time);
 
   /// Collective: inundation.h5 and inundation.xmf (every map and the first
-  /// sample's depth), and the .asc / .tif file of each map the settings ask for.
+  /// sample's depth), the .asc / .tif file of each map the settings ask for,
+  /// and max_depth.png, the picture (inundation/DepthPicture.hpp).
   void write(const std::string& directory, double time) const;
   /// Collective: the envelopes as they stand, for a restart, in
   /// `directory`/inundation_state.h5 (written beside each checkpoint).
@@ -93,6 +94,7 @@ class InundationMaps {
   const std::vector<double>& maxMomentumFlux() const { return maxFlux_; }
   const std::vector<double>& arrivalTime() const { return arrival_; }
   const std::vector<double>& initialDepth() const { return initialDepth_; }
+  const std::vector<char>& buildingCells() const { return building_; }
   std::vector<double> inundated() const;
   double wetDepth() const { return wetDepth_; }
   int samples() const { return samples_; }
@@ -108,6 +110,10 @@ class InundationMaps {
   double nextSample_ = 0.0;
   int samples_ = 0;
   std::vector<double> maxDepth_, maxSpeed_, maxFlux_, arrival_, initialDepth_;
+  std::vector<char> building_;  ///< 1 where a building's particle stands, for the picture
+  bool buildingsFound_ = false;
+
+  void findBuildings(const ParticleSet<Dim>& particles);
 };
 
 }  // namespace nami

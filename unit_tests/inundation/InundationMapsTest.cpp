@@ -10,7 +10,8 @@
 //   wet sample, inundated = dry at the first and wet later; a fast spray
 //   particle in a dry cell gives it no speed; walls and particles outside the
 //   grid count for nothing;
-// the same maps to the bit as one rank computes alone; the ESRI ASCII file
+// a building's particles mark their cell; the same maps to the bit as one
+// rank computes alone; the PNG picture is written; the ESRI ASCII file
 // (north row first, header in the files' coordinates), the GeoTIFF (built
 // with GDAL) and the HDF5 file (read back by resume()) hold them.
 #include <cmath>
@@ -57,6 +58,7 @@ double density(long long k)
 struct Particle {
   std::array<double, 3> x{};
   double kind = 0.0, rho = rho0, mass = 1.0;  ///< mass in units of rho0 dx^Dim
+  double building = 0.0;                      ///< 1 + the building's index on its particles
   std::array<double, 3> u{};
 };
 
@@ -94,6 +96,16 @@ std::vector<Particle> particlesOf(int s)
   spray.x[Dim - 1] = 2.0;
   spray.u[0] = 50.0;
   all.push_back(spray);
+  // A building's wall particles in cell (3, 1) (cell 3 in 2D), and another's outside the grid.
+  for (int k = 0; k < 3; ++k) {
+    Particle house;
+    house.kind = 1.0;
+    house.building = 1.0 + k % 2;
+    house.x[0] = k == 2 ? 1.5 : 0.65;
+    if (Dim == 3) house.x[1] = 0.25;
+    house.x[Dim - 1] = 0.1 * k;
+    all.push_back(house);
+  }
   Particle beyond;
   beyond.x[0] = 1.05;
   beyond.x[Dim - 1] = -0.25;
@@ -110,7 +122,7 @@ std::unique_ptr<ParticleSet<Dim>> particleSet(const Teuchos::RCP<const Teuchos::
   for (std::size_t k = 0; k < all.size(); ++k)
     if (static_cast<int>(k % comm->getSize()) == comm->getRank()) ids.push_back(static_cast<GlobalId>(k));
   auto set = std::make_unique<ParticleSet<Dim>>(comm, ids);
-  for (const auto* f : {&fields::mass, &fields::density}) set->addField(*f);
+  for (const auto* f : {&fields::mass, &fields::density, &fields::building}) set->addField(*f);
   set->addField(fields::velocity, Dim);
   FieldView x = set->field(fields::position), kind = set->field(fields::kind), m = set->field(fields::mass),
             rho = set->field(fields::density), u = set->field(fields::velocity);
@@ -123,6 +135,7 @@ std::unique_ptr<ParticleSet<Dim>> particleSet(const Teuchos::RCP<const Teuchos::
     kind(i) = p.kind;
     m(i) = p.mass * rho0 * std::pow(dx, Dim);
     rho(i) = p.rho;
+    set->field(fields::building)(i) = p.building;
   }
   return set;
 }
@@ -203,6 +216,12 @@ void checkMaps(Teuchos::FancyOStream& out, bool& success)
       wet += h > 0.5 * dx;
       arrived += arrival == 1.0;
       flooded += flood;
+    }
+  // Buildings mark their cells (for the picture): cell (3, 1) only.
+  for (long long r = 0; r < g.localRows; ++r)
+    for (long long ci = 0; ci < columns; ++ci) {
+      const bool house = ci == 3 && g.firstRow + r == (Dim == 3 ? 1 : 0);
+      wrong += maps.buildingCells()[static_cast<std::size_t>(r * columns + ci)] != (house ? 1 : 0);
     }
   int counts[4] = {wrong, wet, arrived, flooded}, sums[4] = {0, 0, 0, 0};
   Teuchos::reduceAll(*comm, Teuchos::REDUCE_SUM, 4, counts, sums);
@@ -300,6 +319,13 @@ void checkFiles(Teuchos::FancyOStream& out, bool& success)
   TEST_ASSERT(restarted.initialDepth() == maps.initialDepth());
   TEST_ASSERT(restarted.inundated() == maps.inundated());
   TEST_ASSERT(std::filesystem::exists(dir + "/inundation.xmf"));
+  // The picture: a PNG whose header says RGB, 8 bits.
+  std::ifstream png(dir + "/max_depth.png", std::ios::binary);
+  unsigned char head[26] = {};
+  png.read(reinterpret_cast<char*>(head), sizeof head);
+  TEST_ASSERT(png.good() && head[0] == 0x89 && head[1] == 'P' && head[12] == 'I' && head[15] == 'R');
+  TEST_EQUALITY(static_cast<int>(head[24]), 8);
+  TEST_EQUALITY(static_cast<int>(head[25]), 2);
 }
 }  // namespace
 
