@@ -1,6 +1,7 @@
 #include "boundaries/TableFile.hpp"
 
 #include <algorithm>
+#include <cstdlib>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
@@ -19,6 +20,7 @@ std::vector<std::vector<double>> readTableColumns(const std::string& path, int m
   std::vector<std::vector<double>> columns;
   std::string line;
   int number = 0;
+  bool headerSeen = false;
   while (std::getline(in, line)) {
     ++number;
     const auto hash = line.find('#');
@@ -28,6 +30,16 @@ std::vector<std::vector<double>> readTableColumns(const std::string& path, int m
     std::istringstream row(line);
     std::vector<double> values;
     std::string word;
+    // A first line whose first word is no number is a header (benchmark files
+    // come with "time(s) water surface(m)"), skipped.
+    if (columns.empty() && !headerSeen) {
+      std::istringstream first(line);
+      first >> word;
+      char* end = nullptr;
+      std::strtod(word.c_str(), &end);
+      headerSeen = true;
+      if (end == word.c_str()) continue;
+    }
     while (row >> word) {
       std::size_t used = 0;
       double v = 0.0;

@@ -1,6 +1,7 @@
 #pragma once
 // A small numeric table in a text file: rows of numbers separated by
-// whitespace or commas, '#' starting a comment, blank lines skipped; every
+// whitespace or commas, '#' starting a comment, blank lines skipped, a first
+// line whose first word is not a number taken as a header and skipped; every
 // row with the same number of columns, within [minColumns, maxColumns].
 #include <string>
 #include <vector>

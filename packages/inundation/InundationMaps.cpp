@@ -281,7 +281,7 @@ void InundationMaps<Dim>::write(const std::string& directory, double time) const
       writeEsriAsciiMap(directory + "/" + all[k].name + ".asc", grid_, all[k].values, nodata, comm);
     if (settings_.geoTiff) writeGeoTiffMap(directory + "/" + all[k].name + ".tif", grid_, all[k].values, nodata, comm);
   }
-  writeDepthPicture(directory + "/max_depth.png", grid_, maxDepth_, building_, wetDepth_, comm);
+  writeDepthPicture(directory + "/max_depth.png", grid_, maxDepth_, initialDepth_, building_, wetDepth_, comm);
 }
 
 template <int Dim>

@@ -1,7 +1,7 @@
 #pragma once
 // An RGB image written as PNG (zlib-compressed, 8 bits per channel), with
 // what a map picture needs: filled rectangles and short labels in a built-in
-// 5 x 7 pixel font (digits, '.', '-', ' ', and the letters of "m s max depth").
+// 5 x 7 pixel font (digits, '.', '-', ' ', and the letters of "sea dry max depth m s").
 #include <cstdint>
 #include <string>
 #include <vector>

@@ -182,6 +182,7 @@ void ProbeRecorder<Dim>::open(const std::string& directory, const Teuchos::RCP<c
     for (const auto& n : tsunami_->names()) {
       for (const char* c : {" eta[m]", " depth[m]", " bed[m]"}) cols.push_back(n + c);
       for (int a = 0; a < Dim - 1; ++a) cols.push_back(n + " " + "UV"[a] + "[m/s]");
+      cols.push_back(n + " M[m^3/s^2]");
     }
     tsunamiSeries_ = start("tsunami_gauges.csv", cols);
   }
@@ -259,6 +260,9 @@ void ProbeRecorder<Dim>::sample(const ParticleSet<Dim>& particles, ParticleDomai
     for (const auto& r : tsunami_->measure(particles, kernel)) {
       row.insert(row.end(), {r.eta, r.depth, r.bed});
       row.insert(row.end(), r.velocity.begin(), r.velocity.end());
+      double u2 = 0.0;  // the momentum flux h |U|^2 (per unit width, per unit density)
+      for (double u : r.velocity) u2 += u * u;
+      row.push_back(r.depth * u2);
     }
     tsunamiSeries_->record(time, row);
   }

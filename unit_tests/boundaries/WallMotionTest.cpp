@@ -164,6 +164,23 @@ TEUCHOS_UNIT_TEST(WallMotion, TableFiles)
   }
   out << "times going back: " << message << "\n";
   TEST_ASSERT(message.find("sample 3") != std::string::npos);
+  // A benchmark file's header line (no number first) is skipped; text further down is not.
+  {
+    std::ofstream f(path);
+    f << "time(s)     water surface(m)\n0.0 0.0\n1.0 0.5\n";
+  }
+  TEST_FLOATING_EQUALITY(TabulatedMotion::fromFile(path).displacement(1.0), 0.5, 1e-15);
+  {
+    std::ofstream f(path);
+    f << "0.0 0.0\ntime(s) X(m)\n1.0 0.5\n";
+  }
+  message.clear();
+  try {
+    TabulatedMotion::fromFile(path);
+  } catch (const std::runtime_error& e) {
+    message = e.what();
+  }
+  TEST_ASSERT(message.find("line 2: 'time(s)' is not a number") != std::string::npos);
   std::remove(path.c_str());
   TEST_THROW(TabulatedMotion::fromFile("no_such_table.txt"), std::runtime_error);
 }

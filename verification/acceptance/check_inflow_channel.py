@@ -29,8 +29,8 @@ worst = np.max(np.abs(mean_depth - d)) / d
 print(f"channel mean depth N dx^2 / L: {mean_depth.min():.5f} to {mean_depth.max():.5f} m over "
       f"{diagnostics[-1, 0]:.1f} s (d = {d} m): worst {100 * worst:.2f} % (bound 1 %)")
 ok &= worst <= 0.01
-for g in range((gauges.shape[1] - 2) // 4):
-    depth, velocity = gauges[:, 3 + 4 * g], gauges[:, 5 + 4 * g]
+for g in range((gauges.shape[1] - 2) // 5):  # per gauge: eta, depth, bed, U, M
+    depth, velocity = gauges[:, 3 + 5 * g], gauges[:, 5 + 5 * g]
     depth_error = abs(depth.mean() - d) / d
     velocity_error = abs(velocity.mean() - U) / U
     print(f"gauge {g + 1}: depth mean {depth.mean():.5f} m ({100 * depth_error:.2f} %, bound 1 %), range "

@@ -4,7 +4,8 @@
                      (UTM-like eastings and northings of a made-up coast);
   buildings.geojson  the town, a GeoJSON FeatureCollection of footprints with
                      heights, in the same coordinates;
-  bore.txt           the surface elevation the inflow boundary imposes.
+  bore.txt           the surface elevation the inflow boundary imposes (a long
+                     wave of finite volume).
 
 Run with the system Python from the repository root:
     /usr/bin/python3 inputs/tsunami/coastal_town/make_coastal_town.py
@@ -17,13 +18,13 @@ import numpy as np
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 X0, Y0 = 512000.0, 3712000.0  # south-west corner of the model (m, projected)
-LENGTH, WIDTH, CELL = 4.0, 1.2, 0.01  # the model basin (m) and the raster's node spacing
+LENGTH, WIDTH, CELL = 3.2, 1.2, 0.01  # the model basin (m) and the raster's node spacing
 
 
 def bed(x):
     """Elevation (m, still water at 0) along the shore-normal axis x (m from the west edge):
-    flat offshore at -0.2 to x = 1, a 1:10 beach to the shoreline at x = 3, a 1:20 coastal plain beyond."""
-    return np.where(x < 1.0, -0.2, np.where(x < 3.0, -0.2 + 0.1 * (x - 1.0), 0.05 * (x - 3.0)))
+    flat offshore at -0.2 to x = 0.6, a 1:8 beach to the shoreline at x = 2.2, a 1:20 coastal plain beyond."""
+    return np.where(x < 0.6, -0.2, np.where(x < 2.2, -0.2 + 0.125 * (x - 0.6), 0.05 * (x - 2.2)))
 
 
 def write_bed():
@@ -44,7 +45,7 @@ def write_buildings():
     size, street = 0.12, 0.08
     for i in range(3):          # rows of blocks from the shore inland
         for j in range(4):      # across the shore
-            x, y = 3.16 + i * (size + street), 0.24 + j * (size + street)
+            x, y = 2.36 + i * (size + street), 0.24 + j * (size + street)
             ring = [[X0 + x, Y0 + y], [X0 + x + size, Y0 + y], [X0 + x + size, Y0 + y + size],
                     [X0 + x, Y0 + y + size], [X0 + x, Y0 + y]]
             height = 0.06 + 0.02 * ((i + 2 * j) % 5)
@@ -72,13 +73,19 @@ def write_buildings():
 
 
 def write_bore():
-    """eta(t) at the inflow: a rise of 0.07 m over 0.4 s (a smooth step), then held: a bore."""
+    """eta(t) at the inflow: a long wave of finite volume, rising smoothly by 0.05 m over 0.4 s,
+    held to t = 1.2 s, falling smoothly back to 0 by t = 2 s; the inflow is still after it."""
+    def smooth(s):
+        s = min(1.0, max(0.0, s))
+        return 3 * s * s - 2 * s ** 3
+
     with open(os.path.join(HERE, "bore.txt"), "w") as f:
         f.write("# The inflow's surface elevation (m above still water) of inputs/tsunami/coastal_town_3d.xml;\n"
                 "# u = eta sqrt(g / (d + eta)) from it. Rows: t (s), eta (m).\n")
-        for t in np.arange(0.0, 0.41, 0.05):
-            f.write(f"{t:.2f} {0.07 * (3 * (t / 0.4) ** 2 - 2 * (t / 0.4) ** 3):.6f}\n")
-        f.write("1000 0.07\n")
+        for t in np.arange(0.0, 2.001, 0.05):
+            eta = 0.05 * (smooth(t / 0.4) if t <= 1.2 else 1.0 - smooth((t - 1.2) / 0.8))
+            f.write(f"{t:.2f} {eta:.6f}\n")
+        f.write("1000 0\n")
 
 
 if __name__ == "__main__":
