@@ -90,7 +90,8 @@ void writeDepthPicture(const std::string& path, const MapRaster& g, const std::v
       for (long long a = 0; a < wc; ++a) {
         const std::size_t c = cellAt(a, b);
         const Rgb colour = built[c]              ? roof
-                           : depth[c] > wetDepth ? water((depth[c] - wetDepth) / (deepest - wetDepth + 1e-300))
+                           : sea[c]              ? seaColour
+                           : depth[c] > wetDepth ? water((depth[c] - wetDepth) / (deepest - wetDepth))
                                                  : sand;
         const int x0 = margin + static_cast<int>(a) * s, y0 = margin + static_cast<int>(hc - 1 - b) * sy;
         image.fill(x0, y0, x0 + s, y0 + sy, colour);
