@@ -34,6 +34,24 @@ long long fixedPoint(double x, double scale)
   constexpr double limit = 9.0e18;  // below 2^63: a blow-up's speeds saturate instead of wrapping
   return std::llround(std::max(-limit, std::min(limit, y)));
 }
+// Each rank's records for rank r in out[r], delivered: what this rank receives, in rank order.
+std::vector<long long> sendToOwners(const std::vector<std::vector<long long>>& out, MPI_Comm comm)
+{
+  const int size = static_cast<int>(out.size());
+  std::vector<int> sendCounts(size), recvCounts(size), sendOffsets(size + 1, 0), recvOffsets(size + 1, 0);
+  for (int r = 0; r < size; ++r) sendCounts[r] = static_cast<int>(out[static_cast<std::size_t>(r)].size());
+  MPI_Alltoall(sendCounts.data(), 1, MPI_INT, recvCounts.data(), 1, MPI_INT, comm);
+  for (int r = 0; r < size; ++r) {
+    sendOffsets[r + 1] = sendOffsets[r] + sendCounts[r];
+    recvOffsets[r + 1] = recvOffsets[r] + recvCounts[r];
+  }
+  std::vector<long long> send, recv(static_cast<std::size_t>(recvOffsets[size]));
+  send.reserve(static_cast<std::size_t>(sendOffsets[size]));
+  for (const auto& o : out) send.insert(send.end(), o.begin(), o.end());
+  MPI_Alltoallv(send.data(), sendCounts.data(), sendOffsets.data(), MPI_LONG_LONG, recv.data(), recvCounts.data(),
+                recvOffsets.data(), MPI_LONG_LONG, comm);
+  return recv;
+}
 }  // namespace
 
 void declareInundationMapParameters(Teuchos::ParameterList& output, int dim)
@@ -158,17 +176,7 @@ void InundationMaps<Dim>::findBuildings(const ParticleSet<Dim>& particles)
   cells.erase(std::unique(cells.begin(), cells.end()), cells.end());
   for (long long c : cells)
     out[static_cast<std::size_t>(((c / grid_.columns + 1) * size - 1) / grid_.rows)].push_back(c);
-  std::vector<int> sendCounts(size), recvCounts(size), sendOffsets(size + 1, 0), recvOffsets(size + 1, 0);
-  for (int r = 0; r < size; ++r) sendCounts[r] = static_cast<int>(out[static_cast<std::size_t>(r)].size());
-  MPI_Alltoall(sendCounts.data(), 1, MPI_INT, recvCounts.data(), 1, MPI_INT, comm);
-  for (int r = 0; r < size; ++r) {
-    sendOffsets[r + 1] = sendOffsets[r] + sendCounts[r];
-    recvOffsets[r + 1] = recvOffsets[r] + recvCounts[r];
-  }
-  std::vector<long long> send, recv(static_cast<std::size_t>(recvOffsets[size]));
-  for (const auto& o : out) send.insert(send.end(), o.begin(), o.end());
-  MPI_Alltoallv(send.data(), sendCounts.data(), sendOffsets.data(), MPI_LONG_LONG, recv.data(), recvCounts.data(),
-                recvOffsets.data(), MPI_LONG_LONG, comm);
+  const std::vector<long long> recv = sendToOwners(out, comm);
   for (long long c : recv) building_[static_cast<std::size_t>(c - grid_.firstRow * grid_.columns)] = 1;
 }
 
@@ -209,20 +217,7 @@ void InundationMaps<Dim>::sample(const ParticleSet<Dim>& particles, double time)
     o.push_back(cell);
     o.insert(o.end(), b.begin(), b.end());
   }
-  std::vector<int> sendCounts(size), recvCounts(size), sendOffsets(size + 1, 0), recvOffsets(size + 1, 0);
-  for (int r = 0; r < size; ++r) sendCounts[r] = static_cast<int>(out[static_cast<std::size_t>(r)].size());
-  MPI_Alltoall(sendCounts.data(), 1, MPI_INT, recvCounts.data(), 1, MPI_INT, comm);
-  for (int r = 0; r < size; ++r) {
-    sendOffsets[r + 1] = sendOffsets[r] + sendCounts[r];
-    recvOffsets[r + 1] = recvOffsets[r] + recvCounts[r];
-  }
-  std::vector<long long> send(static_cast<std::size_t>(sendOffsets[size])),
-      recv(static_cast<std::size_t>(recvOffsets[size]));
-  for (int r = 0; r < size; ++r)
-    std::copy(out[static_cast<std::size_t>(r)].begin(), out[static_cast<std::size_t>(r)].end(),
-              send.begin() + sendOffsets[r]);
-  MPI_Alltoallv(send.data(), sendCounts.data(), sendOffsets.data(), MPI_LONG_LONG, recv.data(), recvCounts.data(),
-                recvOffsets.data(), MPI_LONG_LONG, comm);
+  const std::vector<long long> recv = sendToOwners(out, comm);
 
   // Sum per cell (integers: in any order the same), then the envelopes.
   const std::size_t cells = maxDepth_.size();
