@@ -57,7 +57,7 @@ std::unique_ptr<ParticleSet<Dim>> buildParticles(const Teuchos::RCP<const Teucho
   FieldView mass = particles->field(fields::mass);
   const double m = density * std::pow(terrain.spacing(), Dim);
   int i = 0;
-  const bool buildings = terrain.buildingsStanding() > 0;
+  const bool buildings = terrain.hasTaggedSolids();
   if (buildings) particles->addField(fields::building);
   FieldView building = buildings ? particles->field(fields::building) : FieldView();
   terrain.forEachParticle([&](const Point<Dim>& p, ParticleKind k, int b) {

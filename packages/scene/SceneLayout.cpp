@@ -204,6 +204,15 @@ SceneLayout<Dim> sceneLayout(const Teuchos::Comm<int>& comm, const Teuchos::Para
                 " cover no column centre (smaller than a particle spacing, or outside the footprint)";
       layout.notes.push_back(note);
     }
+    if (!settings.structureFiles.empty()) {
+      const long long files = layout.terrain->structureFiles(), standing = layout.terrain->structuresStanding();
+      std::string note = std::to_string(standing) + " of the " + std::to_string(files) +
+                         " structures of 'Nami/Scene/Terrain/Structures/Files' have particles on the lattice";
+      if (standing < files)
+        note += "; the other " + std::to_string(files - standing) +
+                " lie outside the footprint, under the bed, or between the lattice's nodes";
+      layout.notes.push_back(note);
+    }
     layout.wallThickness = layers * dx;
     layout.latticeEnd = layout.terrain->counts().total();
   } else {

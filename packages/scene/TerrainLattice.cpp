@@ -14,6 +14,7 @@
 #include "input/ValueText.hpp"
 #include "scene/TerrainBed.hpp"
 #include "scene/TerrainBuildings.hpp"
+#include "scene/TerrainStructures.hpp"
 
 namespace nami {
 
@@ -125,9 +126,14 @@ TerrainLattice<Dim>::TerrainLattice(const Teuchos::Comm<int>& comm, const Terrai
 
   std::string error;
   double lowestBed = HUGE_VAL;
+  std::vector<long long> structureKept(settings.structureFiles.size(), 0);  // solid nodes of each, this rank
   int lowLevel = std::numeric_limits<int>::max(), topLevel = std::numeric_limits<int>::min();
   try {
     std::vector<int> kb, kg;  // k_b of the halo columns [halo0, halo1), and the ground's (without buildings)
+    std::vector<int> ob;      // o_c of the halo columns: the lowest open level (k_b without structures)
+    // With structures: the halo columns' runs inside them, column c's from runStart[c - halo0] on.
+    std::vector<StructureRun> runs;
+    std::vector<std::size_t> runStart;
     std::unique_ptr<TerrainBuildings> buildings;
     if (column0_ < column1_) {
       Point<Dim - 1> lo = centre(halo0), hi = centre(halo1 - 1);
@@ -174,6 +180,27 @@ TerrainLattice<Dim>::TerrainLattice(const Teuchos::Comm<int>& comm, const Terrai
           k = std::max(k, firstLevelAbove(buildings->roofAt(c), stillWater_, dx));
         if (in && c >= column0_ && c < column1_) lowestBed = std::min(lowestBed, b);
       }
+      ob = kb;
+      if constexpr (Dim == 3) {
+        if (!settings.structureFiles.empty()) {
+          const double swl = stillWater_;
+          const TerrainStructures structures(settings, lo, hi, dx,
+                                             [swl, dx](double z) { return firstLevelAbove(z, swl, dx); });
+          structureFiles_ = static_cast<long long>(structures.count());
+          runStart.assign(kb.size() + 1, 0);
+          for (long long c = halo0; c < halo1; ++c) {
+            const auto hc = static_cast<std::size_t>(c - halo0);
+            if (indexOf(c, i))
+              for (StructureRun r : structures.runs(centre(c))) {
+                r.k0 = std::max(r.k0, kb[hc]);  // below the bed is the bed's
+                if (r.k1 <= r.k0) continue;
+                if (r.k0 <= ob[hc] && ob[hc] < r.k1) ob[hc] = r.k1;
+                runs.push_back(r);
+              }
+            runStart[hc + 1] = runs.size();
+          }
+        }
+      }
     }
     // The initial surface: the function given, or the Initial Surface File's window over this rank's columns.
     SurfaceElevation<Dim> eta = surface;
@@ -193,6 +220,7 @@ TerrainLattice<Dim>::TerrainLattice(const Teuchos::Comm<int>& comm, const Terrai
       eta = [surfaceRaster](const Point<Dim - 1>& h) { return surfaceRaster->elevation(h); };
     }
     cols_.resize(static_cast<std::size_t>(column1_ - column0_));
+    const long long buildingFeatures = buildings ? static_cast<long long>(buildings->features()) : 0;
     std::array<long long, Dim - 1> i{};
     for (long long c = column0_; c < column1_; ++c) {
       const bool in = indexOf(c, i);
@@ -200,12 +228,13 @@ TerrainLattice<Dim>::TerrainLattice(const Teuchos::Comm<int>& comm, const Terrai
       col.bed = kb[static_cast<std::size_t>(c - halo0)];
       col.ground = kg[static_cast<std::size_t>(c - halo0)];
       if (buildings && col.bed > col.ground) col.building = static_cast<int>(buildings->buildingAt(c));
+      const auto hc = static_cast<std::size_t>(c - halo0);
       col.low = col.bed;
-      col.wallFrom = col.bed - 1;
+      col.wallFrom = ob[hc] == col.bed ? col.bed - 1 : col.bed;  // under an open node, or a structure's
       for (const Neighbour& n : around) {
         const long long ni = i[0] + n.di, nj = (Dim == 3 ? i[Dim - 2] : 0) + n.dj;
         if (ni < 0 || ni >= shape_[0] || nj < 0 || (Dim == 3 && nj >= shape_[Dim - 2])) continue;
-        const int nb = kb[static_cast<std::size_t>(c + n.di + n.dj * rowStride - halo0)];
+        const int nb = ob[static_cast<std::size_t>(c + n.di + n.dj * rowStride - halo0)];
         col.low = std::min(col.low, nb - n.depth);
         if (std::abs(n.di) + std::abs(n.dj) == 1) col.wallFrom = std::min(col.wallFrom, nb);
       }
@@ -217,6 +246,44 @@ TerrainLattice<Dim>::TerrainLattice(const Teuchos::Comm<int>& comm, const Terrai
       local_.fluid += col.surface - col.bed;
       lowLevel = std::min(lowLevel, col.low);
       topLevel = std::max(topLevel, std::max(col.surface, std::max(col.bed, col.low)));
+      if (runStart.empty()) continue;
+      // The structure nodes: inside ones within L of an open node; Wall next to one.
+      auto openWithin = [&](std::size_t at, int from, int to) {  // an open level in [from, to] of halo column `at`
+        from = std::max(from, kb[at]);
+        for (std::size_t r = runStart[at]; r < runStart[at + 1] && from <= to; ++r) {
+          if (runs[r].k1 <= from) continue;
+          if (runs[r].k0 > from) return true;
+          from = runs[r].k1;
+        }
+        return from <= to;
+      };
+      runStart_.push_back(structureRuns_.size());
+      nodeStart_.push_back(structureNodes_.size());
+      for (std::size_t r = runStart[hc]; r < runStart[hc + 1]; ++r) {
+        structureRuns_.push_back({runs[r].k0, runs[r].k1});
+        const int tag = static_cast<int>(buildingFeatures + runs[r].structure);
+        for (int k = runs[r].k0; k < runs[r].k1; ++k) {
+          if (k < col.surface) --local_.fluid;
+          bool wall = openWithin(hc, k - 1, k - 1) || openWithin(hc, k + 1, k + 1), solid = wall;
+          for (const Neighbour& n : around) {
+            const long long ni = i[0] + n.di, nj = (Dim == 3 ? i[Dim - 2] : 0) + n.dj;
+            if (ni < 0 || ni >= shape_[0] || nj < 0 || (Dim == 3 && nj >= shape_[Dim - 2])) continue;
+            const auto at = static_cast<std::size_t>(c + n.di + n.dj * rowStride - halo0);
+            if (std::abs(n.di) + std::abs(n.dj) == 1 && openWithin(at, k, k)) wall = solid = true;
+            if (!solid && openWithin(at, k - n.depth, k + n.depth)) solid = true;
+            if (wall) break;
+          }
+          if (!solid) continue;
+          structureNodes_.push_back({k, wall ? ParticleKind::Wall : ParticleKind::Dummy, tag});
+          (wall ? local_.wall : local_.dummy) += 1;
+          ++structureKept[static_cast<std::size_t>(runs[r].structure)];
+          topLevel = std::max(topLevel, k + 1);
+        }
+      }
+    }
+    if (!runStart.empty()) {
+      runStart_.push_back(structureRuns_.size());
+      nodeStart_.push_back(structureNodes_.size());
     }
     if (buildings) {
       buildingFeatures_ = static_cast<long long>(buildings->features());
@@ -231,7 +298,19 @@ TerrainLattice<Dim>::TerrainLattice(const Teuchos::Comm<int>& comm, const Terrai
   long long standing = buildingsStanding_, features = buildingFeatures_;
   Teuchos::reduceAll(comm, Teuchos::REDUCE_SUM, 1, &standing, &buildingsStanding_);
   Teuchos::reduceAll(comm, Teuchos::REDUCE_MAX, 1, &features, &buildingFeatures_);
-  if (buildingsStanding_ > 0) buildingIds_ = allBuildingIds(comm, buildingIds_);
+  long long files = structureFiles_;
+  Teuchos::reduceAll(comm, Teuchos::REDUCE_MAX, 1, &files, &structureFiles_);
+  if (!structureKept.empty()) {
+    std::vector<long long> kept(structureKept.size(), 0);
+    Teuchos::reduceAll(comm, Teuchos::REDUCE_SUM, static_cast<int>(kept.size()), structureKept.data(), kept.data());
+    for (std::size_t k = 0; k < kept.size(); ++k) {
+      if (kept[k] == 0) continue;
+      ++structuresStanding_;
+      if (comm.getRank() == 0)
+        buildingIds_.emplace_back(buildingFeatures_ + static_cast<long long>(k), settings.structureNames[k]);
+    }
+  }
+  if (hasTaggedSolids()) buildingIds_ = allBuildingIds(comm, buildingIds_);
 
   GlobalId mine[3] = {local_.fluid, local_.wall, local_.dummy}, all[3] = {0, 0, 0}, upTo = 0;
   Teuchos::reduceAll(comm, Teuchos::REDUCE_SUM, 3, mine, all);

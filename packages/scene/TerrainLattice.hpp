@@ -21,6 +21,16 @@
 // Buildings (3D, scene/TerrainBuildings.hpp) raise the bed of the columns
 // inside their footprints to the roof; the same rule then makes their walls.
 //
+// Structures (3D, scene/TerrainStructures.hpp) are closed meshes: a node
+// above the bed inside one is not open, the other nodes above the bed are.
+// The rule above then reads "open" for "above the bed", with o_c, the lowest
+// open level of a column, in place of k_b in k_low and in the Wall test (a
+// structure standing on the bed turns the bed nodes under it to Dummy or
+// leaves them out, as a building's raised bed does). An inside node is solid
+// when an open node lies within L of it, Wall when one of its six lattice
+// neighbours is open, else Dummy; the others are left out. So a box standing
+// on the bed gives the particles a footprint building of its shape gives.
+//
 // A ring of L columns surrounds the footprint: with Side Walls, its columns'
 // "bed" is Wall Top (a vertical wall L dx thick, by the same rule); without,
 // the bed of the nearest footprint point continues there (solid only), so
@@ -29,8 +39,9 @@
 // Columns are numbered in one global order (axis 0 fastest, ring included);
 // each rank takes a contiguous range of them and reads only the bed window
 // its columns and their neighbours within L need. IDs follow the columns, and
-// in a column k upwards (Dummy, Wall, Fluid), from an exclusive scan of the
-// ranks' counts: the same at any rank count.
+// in a column k upwards (Dummy, Wall, then Fluid and structure nodes), from
+// an exclusive scan of the ranks' counts: the same at any rank count.
+#include <algorithm>
 #include <functional>
 #include <string>
 #include <utility>
@@ -81,7 +92,8 @@ class TerrainLattice {
 
   /// Calls emit(position, kind, building) for this rank's particles in ID
   /// order; building is the index of the building a solid node belongs to
-  /// (a node of a building's column at or above the ground), else -1.
+  /// (a node of a building's column at or above the ground, or a node inside
+  /// a structure: buildingIndices() counts both), else -1.
   template <class Emit>
   void forEachParticle(Emit&& emit) const
   {
@@ -90,12 +102,25 @@ class TerrainLattice {
       Point<Dim> x{};
       const Point<Dim - 1> h = centre(column0_ + static_cast<long long>(c));
       for (int a = 0; a + 1 < Dim; ++a) x[a] = h[a];
-      for (int k = col.low; k < col.surface; ++k) {
+      for (int k = col.low; k < col.bed; ++k) {
         x[Dim - 1] = level(k);
-        const ParticleKind kind = k < col.wallFrom ? ParticleKind::Dummy
-                                  : k < col.bed    ? ParticleKind::Wall
-                                                   : ParticleKind::Fluid;
-        emit(x, kind, kind != ParticleKind::Fluid && k >= col.ground ? col.building : -1);
+        emit(x, k < col.wallFrom ? ParticleKind::Dummy : ParticleKind::Wall, k >= col.ground ? col.building : -1);
+      }
+      std::size_t r = runStart_.empty() ? 0 : runStart_[c], n = runStart_.empty() ? 0 : nodeStart_[c];
+      const std::size_t rEnd = runStart_.empty() ? 0 : runStart_[c + 1],
+                        nEnd = runStart_.empty() ? 0 : nodeStart_[c + 1];
+      const int top = nEnd > n ? std::max(col.surface, structureNodes_[nEnd - 1].level + 1) : col.surface;
+      for (int k = col.bed; k < top; ++k) {
+        while (r < rEnd && structureRuns_[r].k1 <= k) ++r;
+        x[Dim - 1] = level(k);
+        if (r < rEnd && structureRuns_[r].k0 <= k) {  // inside a structure
+          if (n < nEnd && structureNodes_[n].level == k) {
+            emit(x, structureNodes_[n].kind, structureNodes_[n].building);
+            ++n;
+          }
+        } else if (k < col.surface) {
+          emit(x, ParticleKind::Fluid, -1);
+        }
       }
     }
   }
@@ -105,7 +130,16 @@ class TerrainLattice {
   /// a spacing, or outside the footprint). Zero without buildings.
   long long buildingFeatures() const { return buildingFeatures_; }
   long long buildingsStanding() const { return buildingsStanding_; }
-  /// The standing buildings' indices (in the file) and ids, by index, on every rank.
+  /// Structures: the Files given, and those with particles on the lattice.
+  long long structureFiles() const { return structureFiles_; }
+  long long structuresStanding() const { return structuresStanding_; }
+  /// Indices a solid node's building may take: the footprint file's
+  /// features, then the structures in the order of the Files.
+  long long buildingIndices() const { return buildingFeatures_ + structureFiles_; }
+  /// Whether some particle belongs to a building or a structure.
+  bool hasTaggedSolids() const { return buildingsStanding_ + structuresStanding_ > 0; }
+  /// The standing buildings' and structures' indices and ids (a structure's
+  /// Name), by index, on every rank.
   const std::vector<std::pair<long long, std::string>>& buildingIds() const { return buildingIds_; }
 
   /// Horizontal centre of global column `c`, and the height of level k.
@@ -133,7 +167,21 @@ class TerrainLattice {
   GlobalId firstId_ = 0;
   Point<Dim> lower_{}, upper_{};
   long long buildingFeatures_ = 0, buildingsStanding_ = 0;
+  long long structureFiles_ = 0, structuresStanding_ = 0;
   std::vector<std::pair<long long, std::string>> buildingIds_;
+  /// With structures: each column's levels inside them and its solid nodes
+  /// there, column c's from runStart_[c] and nodeStart_[c] on.
+  struct StructureNode {
+    int level = 0;
+    ParticleKind kind = ParticleKind::Wall;
+    int building = -1;
+  };
+  struct LevelRun {
+    int k0 = 0, k1 = 0;
+  };
+  std::vector<LevelRun> structureRuns_;
+  std::vector<StructureNode> structureNodes_;
+  std::vector<std::size_t> runStart_, nodeStart_;
 };
 
 }  // namespace nami

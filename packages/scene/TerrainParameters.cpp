@@ -5,6 +5,7 @@
 #include "input/InputValidation.hpp"
 #include "input/ParameterSpec.hpp"
 #include "input/ValueText.hpp"
+#include "structures/TriangleMesh.hpp"
 
 namespace nami {
 
@@ -82,6 +83,16 @@ void declareTerrainParameters(Teuchos::ParameterList& scene, int dim)
             "wins over the height where a feature has both; empty = heights only");
   addNumber(b, "Default Height", 0.0, 0.0, big,
             "Height of a building with neither property (raster vertical units); 0 = every building needs one");
+  auto& m = addSublist(t, "Structures",
+                       "3D only: solids of any shape from closed triangle meshes (STL, binary or ASCII, and OBJ); "
+                       "their surfaces are walls with dummy layers inside (doc/theory.md, Structures)");
+  m.set("Files", Teuchos::Array<std::string>(),
+        "One closed triangle mesh per structure, in the raster's horizontal coordinates (Offset is subtracted) "
+        "and elevations (local = Vertical Scale x z - Offset's last number)");
+  m.set("Names", Teuchos::Array<std::string>(),
+        "One name per file for the forces and the log; empty = the files' names without folder and extension");
+  addEnum(m, "Format", "Auto", {meshFormats.begin(), meshFormats.end()},
+          "Format of the Files; Auto: .stl is STL (binary or ASCII, told by the size), .obj is OBJ");
 }
 
 template <int Dim>
@@ -132,6 +143,30 @@ TerrainSettings<Dim> terrainFromParameters(const Teuchos::ParameterList& t)
   if (!s.buildingsFile.empty() && s.buildings.format == "OGR" && !footprintsThroughOgr())
     throw InputError("parameter '" + path + "Buildings/Format' = 'OGR', but this Nami was built without GDAL; " +
                      "accepted: GeoJSON, or a build with NAMI_WITH_GDAL");
+  const auto& m = t.sublist("Structures");
+  for (const auto& f : m.get<Teuchos::Array<std::string>>("Files")) s.structureFiles.push_back(f);
+  for (const auto& n : m.get<Teuchos::Array<std::string>>("Names")) s.structureNames.push_back(n);
+  s.structureFormat = m.get<std::string>("Format");
+  if (Dim == 2 && !s.structureFiles.empty())
+    throw InputError("parameter '" + path + "Structures/Files' names " + std::to_string(s.structureFiles.size()) +
+                     " meshes in a 2D scene; accepted: structures in 3D only (Dimension = 3), or no Files");
+  if (!s.structureNames.empty() && s.structureNames.size() != s.structureFiles.size())
+    throw InputError("parameter '" + path + "Structures/Names' has " + std::to_string(s.structureNames.size()) +
+                     " names for " + std::to_string(s.structureFiles.size()) +
+                     " Files; accepted: one name per file, or none");
+  for (std::size_t k = 0; k < s.structureFiles.size(); ++k) {
+    if (s.structureFiles[k].empty())
+      throw InputError("parameter '" + path + "Structures/Files': entry " + std::to_string(k) +
+                       " is empty; accepted: the path of an STL or OBJ file");
+    if (s.structureNames.size() <= k) {  // the file's name without folder and extension
+      std::string name = s.structureFiles[k].substr(s.structureFiles[k].find_last_of('/') + 1);
+      const auto dot = name.find_last_of('.');
+      if (dot != std::string::npos && dot > 0) name.resize(dot);
+      s.structureNames.push_back(name);
+    }
+    for (char& c : s.structureNames[k])  // names head CSV columns and log lines
+      if (c == ',' || c == '\n' || c == '\r') c = '_';
+  }
   const bool deckProfile = Dim == 2 && s.profile == ProfileSource::Deck;
   if (deckProfile) {
     if (s.profileX.size() < 2)

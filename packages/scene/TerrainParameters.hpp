@@ -43,6 +43,11 @@ struct TerrainSettings {
   /// to read it; heights scaled by |Vertical Scale|, roofs as elevations.
   std::string buildingsFile;
   FootprintOptions buildings;
+  /// Structures sublist (3D only): closed triangle meshes, their names (one
+  /// each, defaults filled in) and their Format.
+  std::vector<std::string> structureFiles;
+  std::vector<std::string> structureNames;
+  std::string structureFormat = "Auto";
 };
 
 /// Declares the "Terrain" sublist of the Scene.
@@ -52,8 +57,8 @@ void declareTerrainParameters(Teuchos::ParameterList& scene, int dim);
 /// the parameter) for a missing File, Crop or Offset of the wrong length, a
 /// crop with its upper corner not above its lower one, a profile whose X do
 /// not increase or whose Z are not as many, a Wall Top not above the Still
-/// Water Level, an Initial Surface File with a deck profile, and a Buildings
-// File in 2D.
+/// Water Level, an Initial Surface File with a deck profile, a Buildings
+/// File or Structures Files in 2D, and Structures Names not one per file.
 template <int Dim>
 TerrainSettings<Dim> terrainFromParameters(const Teuchos::ParameterList& terrainList);
 

@@ -195,10 +195,10 @@ Simulation<Dim>::Simulation(const Teuchos::RCP<const Teuchos::Comm<int>>& comm, 
                          "accepted: " + accepted);
       }
     BuildingForceSetup buildingForces;
-    if (checked.scene.terrain && checked.scene.terrain->buildingsStanding() > 0) {
+    if (checked.scene.terrain && checked.scene.terrain->hasTaggedSolids()) {
       const double dx = particleSpacing(sceneList);
       buildingForces.buildings = checked.scene.terrain->buildingIds();
-      buildingForces.indices = checked.scene.terrain->buildingFeatures();
+      buildingForces.indices = checked.scene.terrain->buildingIndices();
       buildingForces.gradientScale = 1.0 / latticeGradientMoment(kernel_, dx);
       buildingForces.nu = input_.sublist("Physics").get<double>("Kinematic Viscosity");
       const double h = kernel_.smoothingLength();

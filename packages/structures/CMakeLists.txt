@@ -1,4 +1,4 @@
-set(structures_sources BuildingFootprints.cpp)
+set(structures_sources BuildingFootprints.cpp TriangleMesh.cpp)
 if(NAMI_WITH_GDAL)
   list(APPEND structures_sources OgrFootprints.cpp)
 endif()

@@ -227,7 +227,8 @@ add_test(NAME driver_inundation_maps_ranks
   COMMAND ${NAMI_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/inundation_maps_ranks.py $<TARGET_FILE:nami>
           ${PROJECT_SOURCE_DIR} ${scratch}/inundation_maps ${MPIEXEC_EXECUTABLE} ${NAMI_MPIEXEC_FLAGS})
 set_tests_properties(driver_inundation_maps_ranks PROPERTIES LABELS "driver" PROCESSORS 2 TIMEOUT 600)
-# The force of still water on a building against hydrostatics, EISPH at 1-3 ranks and ISPH.
+# The force of still water on a building (footprint and mesh), a sloping wedge and a
+# submerged deck against hydrostatics, EISPH at 1-3 ranks and ISPH.
 add_test(NAME driver_building_forces_hydrostatic
   COMMAND ${NAMI_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/building_forces_hydrostatic.py $<TARGET_FILE:nami>
           ${scratch}/building_forces ${MPIEXEC_EXECUTABLE} ${NAMI_MPIEXEC_FLAGS})

@@ -9,6 +9,7 @@
 // of the built particles; and the same IDs, kinds and positions, bit for
 // bit, as the scene built by one rank alone.
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <fstream>
 #include <map>
@@ -171,11 +172,13 @@ std::map<GlobalId, int> gatherBuildings(const ParticleSet<Dim>& particles)
 }
 
 // `surface`: the elevation the fluid reaches at a position (the still water
-// level unless given); `roofAt`: the buildings (testRoofAt), or none.
+// level unless given); `roofAt`: the buildings (testRoofAt), or none;
+// `structureAt`: whether a point lies inside a structure, and which.
 template <int Dim>
 void checkTerrainScene(const Teuchos::ParameterList& given, Teuchos::FancyOStream& out, bool& success,
                        double (*surface)(const Point<Dim>&) = nullptr,
-                       double (*roofAt)(const Point<Dim>&, int&) = nullptr)
+                       double (*roofAt)(const Point<Dim>&, int&) = nullptr,
+                       bool (*structureAt)(const Point<Dim>&, int&) = nullptr)
 {
   auto comm = Teuchos::DefaultComm<int>::getComm();
   const Teuchos::ParameterList scene = testing::validatedScene(given, Dim);
@@ -185,7 +188,7 @@ void checkTerrainScene(const Teuchos::ParameterList& given, Teuchos::FancyOStrea
   const auto particles = buildScene<Dim>(comm, scene, kernel);
   const auto all = testing::gatherScene(*particles);
   const auto tags = gatherBuildings(*particles);
-  TEST_EQUALITY(tags.empty(), roofAt == nullptr);
+  TEST_EQUALITY(tags.empty(), roofAt == nullptr && structureAt == nullptr);
 
   // The footprint [0, 0.8] x [0, 0.3] holds 16 x 6 columns, the walls 3 more on every side.
   const std::array<long long, 2> columns{16, 6};
@@ -214,6 +217,7 @@ void checkTerrainScene(const Teuchos::ParameterList& given, Teuchos::FancyOStrea
     if (!inFootprint(n) && sideWalls) return x[Dim - 1] >= wallTop;
     int which = -1;
     if (roofAt && inFootprint(n) && x[Dim - 1] < roofAt(x, which)) return false;
+    if (structureAt && inFootprint(n) && structureAt(x, which)) return false;  // not open
     for (int a = 0; a + 1 < Dim; ++a) x[a] = std::min(std::max(x[a], 0.0), footprintEnd[a]);
     return position(n)[Dim - 1] >= bedAt<Dim>(x);
   };
@@ -337,8 +341,9 @@ void checkTerrainScene(const Teuchos::ParameterList& given, Teuchos::FancyOStrea
   TEST_EQUALITY_CONST(tooDeep, 0);
 
   // A building's particles: the solid nodes of its columns at or above the
-  // ground (the terrain's bed); every other particle belongs to none.
-  if (roofAt) {
+  // ground (the terrain's bed); a structure's: the solid nodes inside it
+  // above the ground; every other particle belongs to none.
+  if (roofAt || structureAt) {
     std::map<int, int> perBuilding;
     int wrongTag = 0;
     for (const auto& row : all.rows) {
@@ -346,7 +351,8 @@ void checkTerrainScene(const Teuchos::ParameterList& given, Teuchos::FancyOStrea
       for (int a = 0; a + 1 < Dim; ++a) n[a] = std::llround(row.x[a] / dx - 0.5);
       int which = -1;
       const bool solid = static_cast<int>(row.kind) != static_cast<int>(ParticleKind::Fluid);
-      if (inFootprint(n)) roofAt(row.x, which);
+      if (inFootprint(n) && roofAt) roofAt(row.x, which);
+      if (inFootprint(n) && structureAt && !structureAt(row.x, which)) which = -1;
       const int expected = solid && which >= 0 && row.x[Dim - 1] >= bedAt<Dim>(row.x) ? which + 1 : 0;
       const auto it = tags.find(row.id);
       wrongTag += it == tags.end() || it->second != expected;
@@ -355,7 +361,7 @@ void checkTerrainScene(const Teuchos::ParameterList& given, Teuchos::FancyOStrea
     out << "building particles: " << perBuilding[1] << " and " << perBuilding[2] << "\n";
     TEST_EQUALITY_CONST(wrongTag, 0);
     TEST_COMPARE(perBuilding[1], >, 0);
-    TEST_COMPARE(perBuilding[2], >, 0);
+    if (roofAt) TEST_COMPARE(perBuilding[2], >, 0);
     TEST_EQUALITY_CONST(perBuilding.count(3), 0);
   }
 
@@ -484,6 +490,171 @@ TEUCHOS_UNIT_TEST(TerrainScene, BuildingsOnTheRaster3D)
   TEST_ASSERT(has(twoD, "'Nami/Scene/Terrain/Buildings/File'") && has(twoD, "3D only"));
   std::remove(bed.c_str());
   std::remove(buildings.c_str());
+}
+
+Teuchos::Array<std::string> strings(const std::vector<std::string>& v)
+{
+  return Teuchos::Array<std::string>(v.begin(), v.end());
+}
+
+// The box [lo, hi] (raster coordinates) as binary STL, or as ASCII STL.
+std::string writeBoxStl(const std::string& name, const Point<3>& lo, const Point<3>& hi, bool binary)
+{
+  const std::string path =
+      "terrain_scene_" + std::to_string(Teuchos::DefaultComm<int>::getComm()->getRank()) + "_" + name;
+  auto c = [&](int i, int j, int k) { return Point<3>{i ? hi[0] : lo[0], j ? hi[1] : lo[1], k ? hi[2] : lo[2]}; };
+  const int quads[6][4][3] = {
+      {{0, 0, 0}, {0, 1, 0}, {1, 1, 0}, {1, 0, 0}}, {{0, 0, 1}, {1, 0, 1}, {1, 1, 1}, {0, 1, 1}},
+      {{0, 0, 0}, {1, 0, 0}, {1, 0, 1}, {0, 0, 1}}, {{0, 1, 0}, {0, 1, 1}, {1, 1, 1}, {1, 1, 0}},
+      {{0, 0, 0}, {0, 0, 1}, {0, 1, 1}, {0, 1, 0}}, {{1, 0, 0}, {1, 1, 0}, {1, 1, 1}, {1, 0, 1}}};
+  std::vector<std::array<Point<3>, 3>> triangles;
+  for (const auto& q : quads) {
+    const Point<3> a = c(q[0][0], q[0][1], q[0][2]), b = c(q[1][0], q[1][1], q[1][2]), d = c(q[2][0], q[2][1], q[2][2]),
+                   e = c(q[3][0], q[3][1], q[3][2]);
+    triangles.push_back({a, b, d});
+    triangles.push_back({a, d, e});
+  }
+  std::ofstream out(path, std::ios::binary);
+  if (binary) {
+    const char header[80] = "box";
+    out.write(header, 80);
+    const auto count = static_cast<std::uint32_t>(triangles.size());
+    out.write(reinterpret_cast<const char*>(&count), 4);
+    for (const auto& t : triangles) {
+      float record[12] = {};
+      for (int v = 0; v < 3; ++v)
+        for (int a = 0; a < 3; ++a) record[3 + 3 * v + a] = static_cast<float>(t[v][a]);
+      out.write(reinterpret_cast<const char*>(record), 48);
+      out.write("\0\0", 2);
+    }
+  } else {
+    out.precision(17);
+    out << "solid box\n";
+    for (const auto& t : triangles) {
+      out << "facet normal 0 0 0\nouter loop\n";
+      for (const auto& p : t) out << "vertex " << p[0] << " " << p[1] << " " << p[2] << "\n";
+      out << "endloop\nendfacet\n";
+    }
+    out << "endsolid box\n";
+  }
+  return path;
+}
+
+// The footprint buildings of buildingsGeoJson as meshes: "slope" a box
+// reaching below the bed, "ell" an L-shaped prism in OBJ, its top and bottom
+// fans from the L's inner corner (from which the L is star-shaped).
+std::vector<std::string> writeBuildingMeshes()
+{
+  const std::string rank = std::to_string(Teuchos::DefaultComm<int>::getComm()->getRank());
+  const std::string slope =
+      writeBoxStl("slope.stl", {1000.33, 2000.08, -0.5}, {1000.47, 2000.22, -0.3 + 0.175 + 0.0125 + 0.2}, true);
+  const std::string ell = "terrain_scene_" + rank + "_ell.obj";
+  std::ofstream obj(ell);
+  const double corners[6][2] = {{1000.6, 2000.02},  {1000.78, 2000.02}, {1000.78, 2000.12},
+                                {1000.68, 2000.12}, {1000.68, 2000.28}, {1000.6, 2000.28}};
+  obj.precision(17);
+  for (double z : {-0.6, 0.03})
+    for (const auto& c : corners) obj << "v " << c[0] << " " << c[1] << " " << z << "\n";
+  obj << "f 4 3 2 1 6 5\nf 10 11 12 7 8 9\n";  // bottom (seen from below) and top, from corner 4
+  for (int k = 0; k < 6; ++k) {
+    const int a = k + 1, b = (k + 1) % 6 + 1;
+    obj << "f " << a << " " << b << " " << b + 6 << " " << a + 6 << "\n";
+  }
+  return {slope, ell};
+}
+
+// A deck under water over the flat bed: [0.58, 0.77] x [0.04, 0.26] x [-0.18, 0.03) (local).
+bool deckAt(const Point<3>& x, int& which)
+{
+  which = x[0] >= 0.58 && x[0] <= 0.77 && x[1] >= 0.04 && x[1] <= 0.26 && x[2] >= -0.18 && x[2] < 0.03 ? 0 : -1;
+  return which == 0;
+}
+
+TEUCHOS_UNIT_TEST(TerrainScene, StructuresAreTheBuildingsTheyMesh3D)
+{
+  // The same two buildings from footprints and from closed meshes give the
+  // same particles, bit for bit, with the same tags.
+  auto comm = Teuchos::DefaultComm<int>::getComm();
+  const std::string bed = writeRaster();
+  const std::string buildings = "terrain_scene_" + std::to_string(comm->getRank()) + "_buildings.geojson";
+  std::ofstream(buildings) << buildingsGeoJson;
+  Teuchos::ParameterList footprints = terrainScene(3, bed);
+  footprints.sublist("Terrain").sublist("Buildings").set("File", buildings);
+  footprints.sublist("Terrain").sublist("Buildings").set("Roof Property", std::string("roof"));
+  const auto files = writeBuildingMeshes();
+  Teuchos::ParameterList meshes = terrainScene(3, bed);
+  meshes.sublist("Terrain").sublist("Structures").set("Files", strings(files));
+  meshes.sublist("Terrain").sublist("Structures").set("Names", strings({"slope", "ell"}));
+  checkTerrainScene<3>(meshes, out, success, nullptr, testRoofAt);
+
+  const Kernel<3> kernel(KernelType::WendlandC2, 1.5 * dx);
+  const auto a = testing::gatherScene(*buildScene<3>(comm, testing::validatedScene(footprints, 3), kernel));
+  const auto fromMeshes = buildScene<3>(comm, testing::validatedScene(meshes, 3), kernel);
+  const auto b = testing::gatherScene(*fromMeshes);
+  TEST_EQUALITY(a.rows.size(), b.rows.size());
+  int differ = 0;
+  for (std::size_t k = 0; k < std::min(a.rows.size(), b.rows.size()); ++k)
+    differ += a.rows[k].id != b.rows[k].id || a.rows[k].kind != b.rows[k].kind || a.rows[k].x != b.rows[k].x;
+  TEST_EQUALITY_CONST(differ, 0);
+  const SceneLayout<3> layout = sceneLayout<3>(*comm, testing::validatedScene(meshes, 3), kernel);
+  TEST_EQUALITY(layout.terrain->structuresStanding(), 2);
+  TEST_EQUALITY(layout.terrain->buildingIndices(), 2);
+  TEST_ASSERT(layout.terrain->buildingIds() ==
+              (std::vector<std::pair<long long, std::string>>{{0, "slope"}, {1, "ell"}}));
+  // Without Names, a structure is named after its file.
+  Teuchos::ParameterList unnamed = terrainScene(3, bed);
+  unnamed.sublist("Terrain").sublist("Structures").set("Files", strings({"meshes/pier.v2.stl", "tank", "a,b.obj"}));
+  const auto settings = terrainFromParameters<3>(testing::validatedScene(unnamed, 3).sublist("Terrain"));
+  TEST_ASSERT(settings.structureNames == (std::vector<std::string>{"pier.v2", "tank", "a_b"}));
+  bool noted = false;
+  for (const auto& note : layout.notes) noted = noted || has(note, "2 of the 2 structures");
+  TEST_ASSERT(noted);
+  for (const auto& f : files) std::remove(f.c_str());
+  std::remove(bed.c_str());
+  std::remove(buildings.c_str());
+}
+
+TEUCHOS_UNIT_TEST(TerrainScene, DeckWithWaterUnderIt3D)
+{
+  // What no footprint can build: a solid with fluid under, around and over it.
+  const std::string bed = writeRaster();
+  const std::string deck = writeBoxStl("deck.stl", {1000.58, 2000.04, -0.18}, {1000.77, 2000.26, 0.03}, false);
+  Teuchos::ParameterList scene = terrainScene(3, bed);
+  scene.sublist("Terrain").sublist("Structures").set("Files", strings({deck}));
+  scene.sublist("Terrain").sublist("Structures").set("Names", strings({"deck"}));
+  checkTerrainScene<3>(scene, out, success, nullptr, nullptr, deckAt);
+  // Fluid under the deck, solid nodes in it of both kinds, none deep inside... checked above; here its size.
+  auto comm = Teuchos::DefaultComm<int>::getComm();
+  const Kernel<3> kernel(KernelType::WendlandC2, 1.5 * dx);
+  const auto all = testing::gatherScene(*buildScene<3>(comm, testing::validatedScene(scene, 3), kernel));
+  int under = 0, wall = 0, dummy = 0;
+  for (const auto& row : all.rows) {
+    int which = -1;
+    const bool inDeck = deckAt(row.x, which);
+    const auto kind = static_cast<ParticleKind>(static_cast<int>(row.kind));
+    under += kind == ParticleKind::Fluid && row.x[0] > 0.58 && row.x[0] < 0.77 && row.x[1] > 0.04 && row.x[1] < 0.26 &&
+             row.x[2] < -0.18;
+    wall += inDeck && kind == ParticleKind::Wall;
+    dummy += inDeck && kind == ParticleKind::Dummy;
+  }
+  out << under << " fluid under the deck, " << wall << " wall and " << dummy << " dummy in it\n";
+  TEST_EQUALITY(under, 3 * 4);      // its 3 x 4 columns hold one fluid layer under it
+  TEST_EQUALITY(dummy, 1 * 2 * 2);  // the inner column pairs' two middle levels
+  TEST_EQUALITY(wall, 3 * 4 * 4 - dummy);
+
+  // Bad meshes and names are refused naming the parameter.
+  std::ofstream(deck) << "solid open\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 0 0\nvertex 0 1 0\n"
+                         "endloop\nendfacet\nendsolid open\n";
+  const std::string open = errorOf(3, scene);
+  out << open << "\n";
+  TEST_ASSERT(has(open, "'Nami/Scene/Terrain/Structures/Files'") && has(open, "is not a closed surface"));
+  scene.sublist("Terrain").sublist("Structures").set("Names", strings({"a", "b"}));
+  TEST_ASSERT(has(errorOf(3, scene), "'Nami/Scene/Terrain/Structures/Names' has 2 names for 1 Files"));
+  Teuchos::ParameterList flat = terrainScene(2, "");
+  flat.sublist("Terrain").sublist("Structures").set("Files", strings({deck}));
+  TEST_ASSERT(has(errorOf(2, flat), "'Nami/Scene/Terrain/Structures/Files'") && has(errorOf(2, flat), "3D only"));
+  std::remove(deck.c_str());
+  std::remove(bed.c_str());
 }
 
 TEUCHOS_UNIT_TEST(TerrainScene, BadInputNamesTheParameter)
