@@ -110,6 +110,24 @@ InundationMapSettings inundationMapsFromParameters(const Teuchos::ParameterList&
   return s;
 }
 
+void requireInundationMapGrid(const InundationMapSettings& s, double dx, bool terrain, int dim)
+{
+  const double c = s.cell;
+  if (!(c >= dx * (1.0 - 1e-12)))
+    throw InputError("parameter '" + path + "Cell Size' = " + numberText(c) + " is below the particle spacing " +
+                     numberText(dx) + "; accepted: cells of at least one spacing (2-4 give smooth maps)");
+  if (!terrain && !s.hasExtent)
+    throw InputError("parameter '" + path +
+                     "Lower Corner' is empty in a scene without terrain; accepted: the "
+                     "grid's corners (Lower Corner and Upper Corner), which default to the footprint of a Terrain "
+                     "scene only");
+  for (int a = 0; a + 1 < dim && s.hasExtent; ++a)
+    if (std::llround((s.upper[a] - s.lower[a]) / c) < 1)
+      throw InputError("parameters '" + path + "Lower Corner' and '" + path + "Upper Corner': the grid is " +
+                       numberText(s.upper[a] - s.lower[a]) + " wide on axis " + std::to_string(a) +
+                       ", less than half a cell (" + numberText(c) + "); accepted: an extent of at least one cell");
+}
+
 template <int Dim>
 InundationMaps<Dim>::InundationMaps(const Teuchos::RCP<const Teuchos::Comm<int>>& comm,
                                     const InundationMapSettings& settings, const std::array<double, 2>& offset,
@@ -122,9 +140,7 @@ InundationMaps<Dim>::InundationMaps(const Teuchos::RCP<const Teuchos::Comm<int>>
       wetDepth_(settings.wetDepth > 0.0 ? settings.wetDepth : 0.5 * dx)
 {
   const double c = settings.cell;
-  if (!(c >= dx * (1.0 - 1e-12)))
-    throw InputError("parameter '" + path + "Cell Size' = " + numberText(c) + " is below the particle spacing " +
-                     numberText(dx) + "; accepted: cells of at least one spacing (2-4 give smooth maps)");
+  requireInundationMapGrid(settings, dx, true, Dim);
   std::array<double, 2> lo{}, hi{};
   for (int a = 0; a + 1 < Dim; ++a) {
     lo[a] = settings.hasExtent ? settings.lower[a] : lower[a] + offset[a];

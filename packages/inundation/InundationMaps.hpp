@@ -56,6 +56,13 @@ void declareInundationMapParameters(Teuchos::ParameterList& output, int dim);
 /// and GeoTIFF asked of a build without GDAL.
 InundationMapSettings inundationMapsFromParameters(const Teuchos::ParameterList& maps, int dim);
 
+/// Throws InputError naming the parameter for maps (cell > 0) whose Cell
+/// Size is below the particle spacing dx, whose corners are left to default
+/// in a scene without terrain (only a terrain has a footprint to default
+/// to), or whose given extent is less than half a cell on an axis. The
+/// preflight (and --dry-run) calls it before anything is built.
+void requireInundationMapGrid(const InundationMapSettings& settings, double dx, bool terrain, int dim);
+
 template <int Dim>
 class InundationMaps {
  public:

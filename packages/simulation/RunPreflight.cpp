@@ -8,6 +8,7 @@
 #include "core/KernelParameters.hpp"
 #include "input/InputValidation.hpp"
 #include "input/ValueText.hpp"
+#include "inundation/InundationMaps.hpp"
 #include "neighbors/DomainParameters.hpp"
 #include "scene/InitialFlow.hpp"
 #include "scene/SceneParameters.hpp"
@@ -77,6 +78,9 @@ Preflight<Dim> preflight(const Teuchos::Comm<int>& comm, const Teuchos::Paramete
   if (stepping) {  // only a time-stepping run has probes and writes output
     requireProbesPlaced<Dim>(input.sublist("Probes"), p.scene, p.domain);
     requireOutputDirectoryUsable(input.sublist("Output").get<std::string>("Directory"));
+    const InundationMapSettings maps =
+        inundationMapsFromParameters(input.sublist("Output").sublist("Inundation Maps"), Dim);
+    if (maps.cell > 0.0) requireInundationMapGrid(maps, particleSpacing(sceneList), p.scene.terrain != nullptr, Dim);
   }
   p.memory = estimateMemory<Dim>(comm, input, p.scene, kernel);
   p.budget = memoryBudget(comm, input);

@@ -101,10 +101,6 @@ Simulation<Dim>::Simulation(const Teuchos::RCP<const Teuchos::Comm<int>>& comm, 
         lower[a] = checked.scene.terrain->footprintLower()[a];
         upper[a] = checked.scene.terrain->footprintUpper()[a];
       }
-    } else if (!mapSettings.hasExtent) {
-      throw InputError(
-          "parameter 'Nami/Output/Inundation Maps/Lower Corner' is empty in a scene without terrain; accepted: the "
-          "grid's corners (Lower Corner and Upper Corner), which default to the footprint of a Terrain scene only");
     }
     maps_ = std::make_unique<InundationMaps<Dim>>(comm, mapSettings, offset, lower, upper, particleSpacing(sceneList),
                                                   referenceDensity(sceneList));

@@ -184,6 +184,14 @@ nami_add_parallel_input_error_test(terrain_nodata ${configured}/terrain_nodata.x
 nami_add_parallel_input_error_test(terrain_crop_outside ${configured}/terrain_crop_outside.xml
   "'Nami/Scene/Terrain/Crop Lower' \\(0.1, 0.1\\)" "reach outside the raster '.*terrain_bed.asc'"
   "\\(0.05, 0.05\\) - \\(0.55, 0.35\\)" "accepted: a crop inside it")
+# Map cells below the particle spacing, refused by the preflight: by --dry-run too.
+nami_add_parallel_input_error_test(inundation_cell_below_spacing ${decks}/inundation_cell_below_spacing.xml
+  "'Nami/Output/Inundation Maps/Cell Size' = 0.005 is below the particle spacing 0.02" "accepted: cells of at least")
+add_test(NAME driver_input_error_inundation_cell_below_spacing_dry_run
+  COMMAND ${expect} $<TARGET_FILE:nami> ${decks}/inundation_cell_below_spacing.xml
+          ${scratch}/inundation_cell_below_spacing_dry_run "'Nami/Output/Inundation Maps/Cell Size' = 0.005")
+set_tests_properties(driver_input_error_inundation_cell_below_spacing_dry_run PROPERTIES LABELS "driver"
+                     ENVIRONMENT "NAMI_ARGS=--dry-run")
 nami_add_parallel_input_error_test(terrain_dry ${decks}/terrain_dry.xml
   "'Nami/Scene/Terrain/Still Water Level' = 0.05" "lowest bed lies at 0.1" "accepted: a level")
 nami_add_parallel_input_error_test(terrain_profile_not_increasing ${decks}/terrain_profile_not_increasing.xml
