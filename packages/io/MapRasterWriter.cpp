@@ -52,11 +52,14 @@ std::string xdmfText(const std::string& h5Name, const MapRaster& g, const std::v
   std::string t = "<?xml version=\"1.0\" ?>\n<Xdmf Version=\"3.0\">\n <Domain>\n  <Grid Name=\"inundation\">\n";
   t += "   <Time Value=\"" + number(time, "%.17g") + "\"/>\n";
   t += "   <Topology TopologyType=\"3DCoRectMesh\" Dimensions=\"" + dims + "\"/>\n";
+  // Double precision said outright: XDMF reads an XML DataItem as 4-byte
+  // floats by default, which at projected coordinates (eastings of 5e5 m)
+  // moves the grid by up to 0.03 m, and more for northings.
   t += "   <Geometry GeometryType=\"ORIGIN_DXDYDZ\">\n";
-  t += "    <DataItem Format=\"XML\" Dimensions=\"3\">0 " + number(g.y0 + 0.5 * g.cell, "%.17g") + " " +
-       number(g.x0 + 0.5 * g.cell, "%.17g") + "</DataItem>\n";
-  t += "    <DataItem Format=\"XML\" Dimensions=\"3\">1 " + number(g.cell, "%.17g") + " " + number(g.cell, "%.17g") +
-       "</DataItem>\n   </Geometry>\n";
+  t += "    <DataItem Format=\"XML\" NumberType=\"Float\" Precision=\"8\" Dimensions=\"3\">0 " +
+       number(g.y0 + 0.5 * g.cell, "%.17g") + " " + number(g.x0 + 0.5 * g.cell, "%.17g") + "</DataItem>\n";
+  t += "    <DataItem Format=\"XML\" NumberType=\"Float\" Precision=\"8\" Dimensions=\"3\">1 " +
+       number(g.cell, "%.17g") + " " + number(g.cell, "%.17g") + "</DataItem>\n   </Geometry>\n";
   for (const MapLayer& l : layers)
     t += "   <Attribute Name=\"" + l.name +
          "\" AttributeType=\"Scalar\" Center=\"Node\">\n    <DataItem Format=\"HDF\" "

@@ -18,6 +18,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -319,6 +320,24 @@ void checkFiles(Teuchos::FancyOStream& out, bool& success)
   TEST_ASSERT(restarted.initialDepth() == maps.initialDepth());
   TEST_ASSERT(restarted.inundated() == maps.inundated());
   TEST_ASSERT(std::filesystem::exists(dir + "/inundation.xmf"));
+  // The grid's origin and spacing in double precision, said outright: an XML
+  // DataItem is read as 4-byte floats otherwise, which shifts a grid at
+  // projected coordinates (ParaView's Xdmf3 reader put an origin at 512000.02
+  // on 512000.03125).
+  {
+    std::ifstream xmf(dir + "/inundation.xmf");
+    const std::string text((std::istreambuf_iterator<char>(xmf)), std::istreambuf_iterator<char>());
+    const auto geometry = text.substr(text.find("<Geometry"), text.find("</Geometry>") - text.find("<Geometry"));
+    std::size_t items = 0, doubles = 0;
+    for (auto at = geometry.find("<DataItem"); at != std::string::npos; at = geometry.find("<DataItem", at + 1)) {
+      ++items;
+      const auto tag = geometry.substr(at, geometry.find('>', at) - at);
+      doubles +=
+          tag.find("NumberType=\"Float\"") != std::string::npos && tag.find("Precision=\"8\"") != std::string::npos;
+    }
+    TEST_EQUALITY(items, 2u);
+    TEST_EQUALITY(doubles, 2u);
+  }
   // The picture: a PNG whose header says RGB, 8 bits.
   std::ifstream png(dir + "/max_depth.png", std::ios::binary);
   unsigned char head[26] = {};
