@@ -222,6 +222,23 @@ TerrainLattice<Dim>::TerrainLattice(const Teuchos::Comm<int>& comm, const Terrai
     cols_.resize(static_cast<std::size_t>(column1_ - column0_));
     const long long buildingFeatures = buildings ? static_cast<long long>(buildings->features()) : 0;
     std::array<long long, Dim - 1> i{};
+    // The halo column at offset n from the column c of index i, if it lies on the lattice.
+    auto neighbourOf = [&](long long c, const Neighbour& n, std::size_t& at) {
+      const long long ni = i[0] + n.di, nj = (Dim == 3 ? i[Dim - 2] : 0) + n.dj;
+      if (ni < 0 || ni >= shape_[0] || nj < 0 || (Dim == 3 && nj >= shape_[Dim - 2])) return false;
+      at = static_cast<std::size_t>(c + n.di + n.dj * rowStride - halo0);
+      return true;
+    };
+    // Whether halo column `at` has an open level in [from, to]: above its bed, outside its runs.
+    auto openWithin = [&](std::size_t at, int from, int to) {
+      from = std::max(from, kb[at]);
+      for (std::size_t r = runStart[at]; r < runStart[at + 1] && from <= to; ++r) {
+        if (runs[r].k1 <= from) continue;
+        if (runs[r].k0 > from) return true;
+        from = runs[r].k1;
+      }
+      return from <= to;
+    };
     for (long long c = column0_; c < column1_; ++c) {
       const bool in = indexOf(c, i);
       Column& col = cols_[static_cast<std::size_t>(c - column0_)];
@@ -232,9 +249,9 @@ TerrainLattice<Dim>::TerrainLattice(const Teuchos::Comm<int>& comm, const Terrai
       col.low = col.bed;
       col.wallFrom = ob[hc] == col.bed ? col.bed - 1 : col.bed;  // under an open node, or a structure's
       for (const Neighbour& n : around) {
-        const long long ni = i[0] + n.di, nj = (Dim == 3 ? i[Dim - 2] : 0) + n.dj;
-        if (ni < 0 || ni >= shape_[0] || nj < 0 || (Dim == 3 && nj >= shape_[Dim - 2])) continue;
-        const int nb = ob[static_cast<std::size_t>(c + n.di + n.dj * rowStride - halo0)];
+        std::size_t at = 0;
+        if (!neighbourOf(c, n, at)) continue;
+        const int nb = ob[at];
         col.low = std::min(col.low, nb - n.depth);
         if (std::abs(n.di) + std::abs(n.dj) == 1) col.wallFrom = std::min(col.wallFrom, nb);
       }
@@ -248,15 +265,6 @@ TerrainLattice<Dim>::TerrainLattice(const Teuchos::Comm<int>& comm, const Terrai
       topLevel = std::max(topLevel, std::max(col.surface, std::max(col.bed, col.low)));
       if (runStart.empty()) continue;
       // The structure nodes: inside ones within L of an open node; Wall next to one.
-      auto openWithin = [&](std::size_t at, int from, int to) {  // an open level in [from, to] of halo column `at`
-        from = std::max(from, kb[at]);
-        for (std::size_t r = runStart[at]; r < runStart[at + 1] && from <= to; ++r) {
-          if (runs[r].k1 <= from) continue;
-          if (runs[r].k0 > from) return true;
-          from = runs[r].k1;
-        }
-        return from <= to;
-      };
       runStart_.push_back(structureRuns_.size());
       nodeStart_.push_back(structureNodes_.size());
       for (std::size_t r = runStart[hc]; r < runStart[hc + 1]; ++r) {
@@ -266,9 +274,8 @@ TerrainLattice<Dim>::TerrainLattice(const Teuchos::Comm<int>& comm, const Terrai
           if (k < col.surface) --local_.fluid;
           bool wall = openWithin(hc, k - 1, k - 1) || openWithin(hc, k + 1, k + 1), solid = wall;
           for (const Neighbour& n : around) {
-            const long long ni = i[0] + n.di, nj = (Dim == 3 ? i[Dim - 2] : 0) + n.dj;
-            if (ni < 0 || ni >= shape_[0] || nj < 0 || (Dim == 3 && nj >= shape_[Dim - 2])) continue;
-            const auto at = static_cast<std::size_t>(c + n.di + n.dj * rowStride - halo0);
+            std::size_t at = 0;
+            if (!neighbourOf(c, n, at)) continue;
             if (std::abs(n.di) + std::abs(n.dj) == 1 && openWithin(at, k, k)) wall = solid = true;
             if (!solid && openWithin(at, k - n.depth, k + n.depth)) solid = true;
             if (wall) break;
