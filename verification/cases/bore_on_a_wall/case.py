@@ -28,16 +28,17 @@ row of particles, dx/2 below the surface) makes a hydrostatic force short
 by about dx/h2 = 7 % at this spacing (building_forces_hydrostatic.py
 measures 7.5 % on still water at dx/d = 0.1), and the shallow-water
 idealisation adds its own few per cent; 5 % on the depth and on the speed.
-Runs (full suite only): EISPH at dx = 0.005 m (h1/dx = 10) and 0.01 m,
-ISPH at 0.01 m; ISPH at 0.005 m would take some 40 minutes here (its
-0.01 m run took 3.2 times EISPH's, times 16 for half the spacing).
+Runs (full suite only): EISPH and ISPH at dx = 0.005 m (h1/dx = 10) and
+0.01 m.
 
-Measured (2 ranks, 2026-12-17; the dx = 0.005 run shared the machine with
-builds, so its 795 s is no timing): EISPH at h1/dx = 10 gives the force
-6.9 % short, the depth at the wall 1.3 % and the bore's speed 2.6 % off;
-at h1/dx = 5, 12.5 %, 1.4 % and 4.4 % (ISPH 11.1 %, 0.1 %, 2.8 %). The
-force converges at order 0.85 in dx, as the free-surface deficit
-(dx/2 of the depth) would have it. The impact of t = 0 peaks at 2.0 F.
+Measured (2 ranks, 2026-12-17; the two runs at h1/dx = 10 each ran alone on
+the machine): at h1/dx = 10 EISPH gives the force 6.9 % short,
+the depth at the wall 1.3 % and the bore's speed 2.6 % off (553 s); ISPH
+5.4 %, 0.2 % and 3.3 % (2011 s, 3.6 times as long). At h1/dx = 5 EISPH
+12.5 %, 1.4 %, 4.4 % (48 s), ISPH 11.1 %, 0.1 %, 2.8 % (154 s). The force
+converges at order 0.85 (EISPH) and 1.05 (ISPH) in dx, as the free-surface
+deficit (dx/2 of the depth) would have it. The impact of t = 0 peaks at
+2.0 F (EISPH) and 1.6 F (ISPH).
 """
 import math
 
@@ -73,9 +74,8 @@ FORCE = 0.5 * RHO * G * H2 ** 2 * W
 
 
 def runs():
-    # ISPH at dx = 0.005 would take about 50 minutes here (5-6 times EISPH's 9, as on the other cases).
     return [Run(scheme=s, spacing=dx, set={"Output/Snapshot Interval": "0"})
-            for s, dx in (("EISPH", 0.005), ("EISPH", 0.01), ("ISPH", 0.01))]
+            for s, dx in (("EISPH", 0.005), ("EISPH", 0.01), ("ISPH", 0.005), ("ISPH", 0.01))]
 
 
 def first_passage(t, depth, level):
