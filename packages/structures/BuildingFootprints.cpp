@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "structures/detail/FootprintAssembly.hpp"
+#include "structures/detail/NumberText.hpp"
 
 namespace nami {
 
@@ -30,13 +31,6 @@ bool Footprint::contains(const PlanePoint& p) const
 namespace detail {
 
 namespace {
-std::string numberText(double x)
-{
-  std::ostringstream os;
-  os << x;
-  return os.str();
-}
-
 double valueOf(const PropertyValue& v, const std::string& property, const std::string& where)
 {
   if (v.numeric) return v.number;

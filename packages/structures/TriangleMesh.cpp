@@ -10,16 +10,13 @@
 #include <sstream>
 #include <unordered_map>
 
+#include "structures/detail/NumberText.hpp"
+
 namespace nami {
 
 namespace {
 
-std::string numberText(double x)
-{
-  std::ostringstream os;
-  os << x;
-  return os.str();
-}
+using detail::numberText;
 
 std::string pointText(const SpacePoint& p)
 {

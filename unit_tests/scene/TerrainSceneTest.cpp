@@ -9,7 +9,6 @@
 // of the built particles; and the same IDs, kinds and positions, bit for
 // bit, as the scene built by one rank alone.
 #include <cmath>
-#include <cstdint>
 #include <cstdio>
 #include <fstream>
 #include <map>
@@ -20,6 +19,7 @@
 #include <Teuchos_UnitTestHarness.hpp>
 
 #include "SceneTestSupport.hpp"
+#include "common/MeshFiles.hpp"
 #include "core/RawMpi.hpp"
 #include "scene/SceneLayout.hpp"
 
@@ -502,41 +502,11 @@ std::string writeBoxStl(const std::string& name, const Point<3>& lo, const Point
 {
   const std::string path =
       "terrain_scene_" + std::to_string(Teuchos::DefaultComm<int>::getComm()->getRank()) + "_" + name;
-  auto c = [&](int i, int j, int k) { return Point<3>{i ? hi[0] : lo[0], j ? hi[1] : lo[1], k ? hi[2] : lo[2]}; };
-  const int quads[6][4][3] = {
-      {{0, 0, 0}, {0, 1, 0}, {1, 1, 0}, {1, 0, 0}}, {{0, 0, 1}, {1, 0, 1}, {1, 1, 1}, {0, 1, 1}},
-      {{0, 0, 0}, {1, 0, 0}, {1, 0, 1}, {0, 0, 1}}, {{0, 1, 0}, {0, 1, 1}, {1, 1, 1}, {1, 1, 0}},
-      {{0, 0, 0}, {0, 0, 1}, {0, 1, 1}, {0, 1, 0}}, {{1, 0, 0}, {1, 1, 0}, {1, 1, 1}, {1, 0, 1}}};
-  std::vector<std::array<Point<3>, 3>> triangles;
-  for (const auto& q : quads) {
-    const Point<3> a = c(q[0][0], q[0][1], q[0][2]), b = c(q[1][0], q[1][1], q[1][2]), d = c(q[2][0], q[2][1], q[2][2]),
-                   e = c(q[3][0], q[3][1], q[3][2]);
-    triangles.push_back({a, b, d});
-    triangles.push_back({a, d, e});
-  }
-  std::ofstream out(path, std::ios::binary);
-  if (binary) {
-    const char header[80] = "box";
-    out.write(header, 80);
-    const auto count = static_cast<std::uint32_t>(triangles.size());
-    out.write(reinterpret_cast<const char*>(&count), 4);
-    for (const auto& t : triangles) {
-      float record[12] = {};
-      for (int v = 0; v < 3; ++v)
-        for (int a = 0; a < 3; ++a) record[3 + 3 * v + a] = static_cast<float>(t[v][a]);
-      out.write(reinterpret_cast<const char*>(record), 48);
-      out.write("\0\0", 2);
-    }
-  } else {
-    out.precision(17);
-    out << "solid box\n";
-    for (const auto& t : triangles) {
-      out << "facet normal 0 0 0\nouter loop\n";
-      for (const auto& p : t) out << "vertex " << p[0] << " " << p[1] << " " << p[2] << "\n";
-      out << "endloop\nendfacet\n";
-    }
-    out << "endsolid box\n";
-  }
+  const auto triangles = testing::boxTriangles(lo, hi);
+  if (binary)
+    testing::writeBinaryStl(path, triangles, "box");
+  else
+    testing::writeAsciiStl(path, triangles);
   return path;
 }
 

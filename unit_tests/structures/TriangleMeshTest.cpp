@@ -9,9 +9,7 @@
 // Each rank reads its own copy.
 #include <array>
 #include <cmath>
-#include <cstdint>
 #include <cstdio>
-#include <cstring>
 #include <fstream>
 #include <sstream>
 #include <string>
@@ -20,6 +18,7 @@
 #include <Teuchos_DefaultComm.hpp>
 #include <Teuchos_UnitTestHarness.hpp>
 
+#include "common/MeshFiles.hpp"
 #include "structures/TriangleMesh.hpp"
 
 namespace {
@@ -50,55 +49,21 @@ std::string writeText(const std::string& name, const std::string& text)
 
 std::string writeAsciiStl(const std::string& name, const std::vector<Triangle>& triangles)
 {
-  std::ostringstream os;
-  os.precision(17);
-  os << "solid test\n";
-  for (const auto& t : triangles) {
-    os << "  facet normal 0 0 0\n    outer loop\n";
-    for (const auto& p : t) os << "      vertex " << p[0] << " " << p[1] << " " << p[2] << "\n";
-    os << "    endloop\n  endfacet\n";
-  }
-  os << "endsolid test\n";
-  return writeText(name, os.str());
+  const std::string path = fileName(name);
+  testing::writeAsciiStl(path, triangles);
+  return path;
 }
 
 std::string writeBinaryStl(const std::string& name, const std::vector<Triangle>& triangles, const char* header = "")
 {
   const std::string path = fileName(name);
-  std::ofstream out(path, std::ios::binary);
-  char head[80] = {};
-  std::strncpy(head, header, 79);
-  out.write(head, 80);
-  const auto count = static_cast<std::uint32_t>(triangles.size());
-  out.write(reinterpret_cast<const char*>(&count), 4);
-  for (const auto& t : triangles) {
-    float record[12] = {};
-    for (int v = 0; v < 3; ++v)
-      for (int a = 0; a < 3; ++a) record[3 + 3 * v + a] = static_cast<float>(t[v][a]);
-    out.write(reinterpret_cast<const char*>(record), 48);
-    const std::uint16_t attribute = 0;
-    out.write(reinterpret_cast<const char*>(&attribute), 2);
-  }
+  testing::writeBinaryStl(path, triangles, header);
   return path;
 }
 
-// The box [lo, hi], 12 triangles wound outwards.
 std::vector<Triangle> box(const SpacePoint& lo, const SpacePoint& hi)
 {
-  auto c = [&](int i, int j, int k) { return SpacePoint{i ? hi[0] : lo[0], j ? hi[1] : lo[1], k ? hi[2] : lo[2]}; };
-  // Each face as a quad, counter-clockwise seen from outside.
-  const int quads[6][4][3] = {
-      {{0, 0, 0}, {0, 1, 0}, {1, 1, 0}, {1, 0, 0}}, {{0, 0, 1}, {1, 0, 1}, {1, 1, 1}, {0, 1, 1}},
-      {{0, 0, 0}, {1, 0, 0}, {1, 0, 1}, {0, 0, 1}}, {{0, 1, 0}, {0, 1, 1}, {1, 1, 1}, {1, 1, 0}},
-      {{0, 0, 0}, {0, 0, 1}, {0, 1, 1}, {0, 1, 0}}, {{1, 0, 0}, {1, 1, 0}, {1, 1, 1}, {1, 0, 1}}};
-  std::vector<Triangle> t;
-  for (const auto& q : quads) {
-    const SpacePoint a = c(q[0][0], q[0][1], q[0][2]), b = c(q[1][0], q[1][1], q[1][2]),
-                     d = c(q[2][0], q[2][1], q[2][2]), e = c(q[3][0], q[3][1], q[3][2]);
-    t.push_back({a, b, d});
-    t.push_back({a, d, e});
-  }
-  return t;
+  return testing::boxTriangles(lo, hi);
 }
 
 std::vector<Triangle> turned(std::vector<Triangle> t)
