@@ -6,6 +6,7 @@
 #include <Teuchos_Comm.hpp>
 
 #include "probes/ProbeContributions.hpp"
+#include "probes/ProbeLocator.hpp"
 
 namespace nami {
 
@@ -54,19 +55,22 @@ std::vector<double> PressureProbes<Dim>::measure(const ParticleSet<Dim>& particl
   // Each term V_f W is a function of one particle's data alone, so computing
   // it on the owner gives the same bits as anywhere else; only the sums need
   // the fixed order.
+  const ProbeLocator<Dim> locator = locatorAround<Dim>(points, kernel.support());
   ProbeContributions contributions(2);  // V_f W(|x_p - x_f|), P_f
   for (int i = 0; i < particles.numOwned(); ++i) {
     if (kind(i) != static_cast<double>(ParticleKind::Fluid)) continue;
-    for (int s = 0; s < numSensors; ++s) {
+    double position[Dim];
+    for (int a = 0; a < Dim; ++a) position[a] = x(i, a);
+    locator.forEachCandidate(position, [&](int s) {
       double r2 = 0.0;
       for (int a = 0; a < Dim; ++a) {
         const double d = points[s][a] - x(i, a);
         r2 += d * d;
       }
-      if (r2 >= support2) continue;
+      if (r2 >= support2) return;
       const double record[2] = {m(i) / rho(i) * kernel.value(std::sqrt(r2)), p(i)};
       contributions.add(s, particles.id(i), record);
-    }
+    });
   }
   contributions.gatherToRoot(*particles.comm());
 

@@ -1,5 +1,6 @@
 #include "probes/RunUp.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -56,6 +57,28 @@ RunUp<Dim>::RunUp(std::vector<RunUpTransect<Dim>> transects, double dx) : transe
                                     "\": needs two distinct end points and a "
                                     "half-width > 0");
     }
+    // Each transect's strip, cut into pieces no longer than a cell, as boxes
+    // on cells twice the widest half-width (a piece covers at most 3 x 3).
+    double widest = 0.0;
+    for (const auto& t : transects_) widest = std::max(widest, t.halfWidth);
+    const double cell = 2.0 * widest;
+    std::vector<typename ProbeLocator<Dim - 1>::Box> boxes;
+    for (int k = 0; k < static_cast<int>(transects_.size()); ++k) {
+      const auto& t = transects_[k];
+      const double length = std::hypot(t.end[0] - t.start[0], t.end[1] - t.start[1]);
+      const int pieces = std::max(1, static_cast<int>(std::ceil(length / cell)));
+      for (int p = 0; p < pieces; ++p) {
+        typename ProbeLocator<Dim - 1>::Box b{k, {}, {}};
+        for (int a = 0; a < 2; ++a) {
+          const double from = t.start[a] + (t.end[a] - t.start[a]) * p / pieces;
+          const double to = p + 1 == pieces ? t.end[a] : t.start[a] + (t.end[a] - t.start[a]) * (p + 1) / pieces;
+          b.lower[a] = std::min(from, to) - t.halfWidth;
+          b.upper[a] = std::max(from, to) + t.halfWidth;
+        }
+        boxes.push_back(b);
+      }
+    }
+    locator_ = std::make_unique<const ProbeLocator<Dim - 1>>(boxes, cell);
   }
 }
 
@@ -84,8 +107,21 @@ std::vector<RunUpReading> RunUp<Dim>::measure(const ParticleSet<Dim>& particles,
   // This rank's best particle per transect: (elevation, shoreline) and its ID.
   std::vector<double> best(numTransects, none), where(numTransects, 0.0);
   std::vector<GlobalId> bestId(numTransects, 0);
+  std::vector<std::pair<int, double>> on;  // the transects a particle lies on, and where along them
   for (int i = 0; i < particles.numOwned(); ++i) {
     if (kind(i) != fluid) continue;
+    double horizontal[Dim - 1];
+    for (int a = 0; a < Dim - 1; ++a) horizontal[a] = x(i, a);
+    on.clear();
+    if constexpr (Dim == 2) {
+      on.emplace_back(0, alongTransect<Dim>(transects_[0], horizontal));
+    } else {
+      locator_->forEachCandidate(horizontal, [&](int t) {
+        const double along = alongTransect<Dim>(transects_[t], horizontal);
+        if (!std::isnan(along)) on.emplace_back(t, along);
+      });
+    }
+    if (on.empty()) continue;
     bool touches = false;
     int cluster = 0;
     neighbors.forEachNeighbor(i, [&](int j) {
@@ -96,11 +132,7 @@ std::vector<RunUpReading> RunUp<Dim>::measure(const ParticleSet<Dim>& particles,
     });
     if (!touches || cluster < clusterNeighbours) continue;
     const double elevation = x(i, Dim - 1) + 0.5 * dx_;
-    double horizontal[Dim - 1];
-    for (int a = 0; a < Dim - 1; ++a) horizontal[a] = x(i, a);
-    for (int t = 0; t < numTransects; ++t) {
-      const double along = alongTransect<Dim>(transects_[t], horizontal);
-      if (std::isnan(along)) continue;
+    for (const auto& [t, along] : on) {
       const GlobalId id = particles.id(i);
       if (higher(elevation, along, best[t], where[t]) ||
           (elevation == best[t] && along == where[t] && id < bestId[t])) {

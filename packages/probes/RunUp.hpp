@@ -26,11 +26,13 @@
 // identical to the bit at any rank count. Needs current ghost positions and
 // a list of radius >= 2.5 dx; periodic axes are not taken into account.
 #include <array>
+#include <memory>
 #include <string>
 #include <vector>
 
 #include "core/ParticleSet.hpp"
 #include "neighbors/NeighborList.hpp"
+#include "probes/ProbeLocator.hpp"
 
 namespace nami {
 
@@ -61,6 +63,7 @@ class RunUp {
  private:
   std::vector<RunUpTransect<Dim>> transects_;
   double dx_;
+  std::unique_ptr<const ProbeLocator<Dim - 1>> locator_;  ///< 3D: the transects' strips
 };
 
 }  // namespace nami

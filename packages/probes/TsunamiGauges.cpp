@@ -8,6 +8,7 @@
 #include <Teuchos_Comm.hpp>
 
 #include "probes/ProbeContributions.hpp"
+#include "probes/ProbeLocator.hpp"
 #include "probes/WaterLevelGauges.hpp"
 
 namespace nami {
@@ -66,11 +67,19 @@ std::vector<TsunamiReading<Dim>> TsunamiGauges<Dim>::measure(const ParticleSet<D
   const int numGauges = static_cast<int>(gauges_.size());
   constexpr double fluid = static_cast<double>(ParticleKind::Fluid), wall = static_cast<double>(ParticleKind::Wall);
 
+  // A fluid particle counts within the support, a wall particle within dx/2 (its column).
+  const double reach = std::max(support, 0.5 * dx_ * (1.0 + 1e-6));
+  std::vector<std::array<double, Dim - 1>> centres;
+  for (const auto& g : gauges_) centres.push_back(g.horizontal);
+  const ProbeLocator<Dim - 1> locator = locatorAround<Dim - 1>(centres, reach);
+
   ProbeContributions water(2 * Dim);  // x_f, V_f, horizontal u_f
   ProbeContributions bed(1);          // z_w of the wall particles in the column
   for (int i = 0; i < particles.numOwned(); ++i) {
     if (kind(i) != fluid && kind(i) != wall) continue;
-    for (int g = 0; g < numGauges; ++g) {
+    double horizontal[Dim - 1];
+    for (int a = 0; a < Dim - 1; ++a) horizontal[a] = x(i, a);
+    locator.forEachCandidate(horizontal, [&](int g) {
       const auto& gauge = gauges_[g];
       double r2 = 0.0, widest = 0.0;
       for (int a = 0; a < Dim - 1; ++a) {
@@ -84,15 +93,15 @@ std::vector<TsunamiReading<Dim>> TsunamiGauges<Dim>::measure(const ParticleSet<D
           const double z = x(i, Dim - 1);
           bed.add(g, particles.id(i), &z);
         }
-        continue;
+        return;
       }
-      if (r2 >= support * support) continue;
+      if (r2 >= support * support) return;
       double record[2 * Dim];
       for (int a = 0; a < Dim; ++a) record[a] = x(i, a);
       record[Dim] = m(i) / rho(i);
       for (int a = 0; a < Dim - 1; ++a) record[Dim + 1 + a] = u(i, a);
       water.add(g, particles.id(i), record);
-    }
+    });
   }
   water.gatherToRoot(*particles.comm());
   bed.gatherToRoot(*particles.comm());

@@ -8,6 +8,7 @@
 #include <Teuchos_Comm.hpp>
 
 #include "probes/ProbeContributions.hpp"
+#include "probes/ProbeLocator.hpp"
 
 namespace nami {
 
@@ -80,21 +81,26 @@ std::vector<double> WaterLevelGauges<Dim>::measure(const ParticleSet<Dim>& parti
   const int numGauges = static_cast<int>(gauges_.size());
 
   // Only particles within the support of the line segment can contribute.
+  std::vector<std::array<double, Dim - 1>> centres;
+  for (const auto& g : gauges_) centres.push_back(g.horizontal);
+  const ProbeLocator<Dim - 1> locator = locatorAround<Dim - 1>(centres, support);
   ProbeContributions contributions(Dim + 1);  // x_f, V_f
   for (int i = 0; i < particles.numOwned(); ++i) {
     if (kind(i) != static_cast<double>(ParticleKind::Fluid)) continue;
-    for (int g = 0; g < numGauges; ++g) {
+    double horizontal[Dim - 1];
+    for (int a = 0; a < Dim - 1; ++a) horizontal[a] = x(i, a);
+    locator.forEachCandidate(horizontal, [&](int g) {
       const auto& gauge = gauges_[g];
       const double z = x(i, Dim - 1);
-      if (z <= gauge.bottom - support || z >= gauge.top + support) continue;
+      if (z <= gauge.bottom - support || z >= gauge.top + support) return;
       double r2 = 0.0;
       for (int a = 0; a < Dim - 1; ++a) r2 += (gauge.horizontal[a] - x(i, a)) * (gauge.horizontal[a] - x(i, a));
-      if (r2 >= support * support) continue;
+      if (r2 >= support * support) return;
       double record[Dim + 1];
       for (int a = 0; a < Dim; ++a) record[a] = x(i, a);
       record[Dim] = m(i) / rho(i);
       contributions.add(g, particles.id(i), record);
-    }
+    });
   }
   contributions.gatherToRoot(*particles.comm());
 

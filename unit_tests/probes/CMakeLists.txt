@@ -4,3 +4,4 @@ nami_add_unit_test(probes_bitwise SOURCES ProbesBitwiseTest.cpp DEPENDS Nami::pr
 nami_add_unit_test(probes_series SOURCES ProbeSeriesTest.cpp DEPENDS Nami::probes Nami::scene RANKS 1 2 3)
 nami_add_unit_test(probes_run_up SOURCES RunUpTest.cpp DEPENDS Nami::probes RANKS 1 2 3)
 nami_add_unit_test(probes_tsunami_gauges SOURCES TsunamiGaugesTest.cpp DEPENDS Nami::probes Nami::scene RANKS 1 2 3)
+nami_add_unit_test(probes_locator SOURCES ProbeLocatorTest.cpp DEPENDS Nami::probes RANKS 1)
