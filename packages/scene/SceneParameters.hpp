@@ -22,7 +22,8 @@ double referenceDensity(const Teuchos::ParameterList& sceneList);
 /// rho0 dx^Dim / latticeSum, so that the summation density at rest is rho0.
 /// IDs: the lattice first (perturbed if asked), then the Extra Fluid
 /// Particles. Sets velocity (Drop, extra particles) and pressure (Initial
-/// Pressure = Exact) where the scene defines them.
+/// Pressure = Exact) where the scene defines them. A Tank's obstacle is
+/// building 1 (fields::building), as a terrain's buildings are numbered.
 template <int Dim>
 std::unique_ptr<ParticleSet<Dim>> buildScene(const Teuchos::RCP<const Teuchos::Comm<int>>& comm,
                                              const Teuchos::ParameterList& sceneList, const Kernel<Dim>& kernel);

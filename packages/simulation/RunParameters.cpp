@@ -97,10 +97,11 @@ void declareRunParameters(Teuchos::ParameterList& valid, int dim)
             "3D only: x0, y0, x1, y1 per transect, the horizontal segment from the sea to the shore (m)");
   addNumber(runUp, "Half Width", 0.05, 1e-9, inf,
             "3D only: particles within this horizontal distance of a transect's segment count for it (m)");
-  auto& forces = addSublist(probes, "Building Forces",
-                            "Force and moment on each building of a terrain scene (building_forces.csv; peaks in "
-                            "summary.json): the reaction to the pressure and viscous pair forces its wall and dummy "
-                            "particles exert on the fluid (doc/theory.md, Buildings)");
+  auto& forces = addSublist(
+      probes, "Building Forces",
+      "Force and moment on each building of a terrain scene and on a Tank's obstacle (building_forces.csv; peaks in "
+      "summary.json): the reaction to the pressure and viscous pair forces its wall and dummy "
+      "particles exert on the fluid (doc/theory.md, Buildings)");
   addBool(forces, "Enabled", true, "Whether a run with buildings records their forces");
 
   auto& run = addSublist(valid, "Run", "What the run may use, checked before anything is built");

@@ -192,9 +192,14 @@ Simulation<Dim>::Simulation(const Teuchos::RCP<const Teuchos::Comm<int>>& comm, 
       }
     BuildingForceSetup buildingForces;
     if (checked.scene.terrain && checked.scene.terrain->hasTaggedSolids()) {
-      const double dx = particleSpacing(sceneList);
       buildingForces.buildings = checked.scene.terrain->buildingIds();
       buildingForces.indices = checked.scene.terrain->buildingIndices();
+    } else if (checked.scene.obstacle) {
+      buildingForces.buildings = {{0, "obstacle"}};  // (index in the field minus 1, name)
+      buildingForces.indices = 1;
+    }
+    if (!buildingForces.buildings.empty()) {
+      const double dx = particleSpacing(sceneList);
       buildingForces.gradientScale = 1.0 / latticeGradientMoment(kernel_, dx);
       buildingForces.nu = input_.sublist("Physics").get<double>("Kinematic Viscosity");
       const double h = kernel_.smoothingLength();

@@ -18,6 +18,10 @@ channel, takes its buoyancy rho g V up (Archimedes), which neither the
 free-surface offset (it shifts the pressure on all its faces alike) nor the
 bed enters.
 
+A Tank's obstacle is measured as a building too (named "obstacle"): a box
+across a tank 0.3 m wide, still water d = 0.1 m deep on one side of it,
+takes rho g d^2 W / 2 = 14.72 N along -x.
+
 Checked over 0.2 s, for EISPH (the footprint at 1 rank, the mesh at 2 and 3)
 and ISPH (the footprint, 2 ranks), and for the wedge and the deck (EISPH, 2
 ranks):
@@ -30,7 +34,9 @@ ranks):
 - the lever arm My / Fx of the wall's mean force about the base centre (the
   building's lowest particles, dx/2 above the bed) within dx/2 of d/3 - dx/2;
 - building_forces.csv the same to the bit at 1 rank (footprint) and at 2
-  and 3 ranks (mesh), EISPH.
+  and 3 ranks (mesh), EISPH;
+- the obstacle's time-mean Fx within 10 % of rho g d^2 W / 2, and no
+  sideways force (EISPH, 2 ranks).
 The wedge's vertical force is printed, not checked: it comes out short of
 the weight of the water over the face by some 15 % at this resolution (the
 fluid over the thin toe of the wedge presses, through the kernel, on bed
@@ -82,6 +88,41 @@ DECK = """<ParameterList name="Nami">
 </ParameterList>
 """
 
+TANK = """<ParameterList name="Nami">
+  <Parameter name="Dimension" type="int" value="3"/>
+  <ParameterList name="Scene">
+    <Parameter name="Type" type="string" value="Tank"/>
+    <Parameter name="Particle Spacing" type="double" value="0.01"/>
+    <ParameterList name="Tank">
+      <Parameter name="Inner Lower Corner" type="Array(double)" value="{0, 0, 0}"/>
+      <Parameter name="Inner Upper Corner" type="Array(double)" value="{0.4, 0.3, 0.15}"/>
+    </ParameterList>
+    <ParameterList name="Water Column">
+      <Parameter name="Lower Corner" type="Array(double)" value="{0.25, 0, 0}"/>
+      <Parameter name="Upper Corner" type="Array(double)" value="{0.4, 0.3, 0.1}"/>
+    </ParameterList>
+    <ParameterList name="Obstacle">
+      <Parameter name="Enabled" type="bool" value="true"/>
+      <Parameter name="Lower Corner" type="Array(double)" value="{0.15, 0, 0}"/>
+      <Parameter name="Upper Corner" type="Array(double)" value="{0.25, 0.3, 0.15}"/>
+    </ParameterList>
+  </ParameterList>
+  <ParameterList name="Scheme"><Parameter name="Name" type="string" value="EISPH"/></ParameterList>
+  <ParameterList name="Time"><Parameter name="End Time" type="double" value="0.2"/></ParameterList>
+  <ParameterList name="Domain">
+    <Parameter name="Lower Corner" type="Array(double)" value="{-0.05, -0.05, -0.05}"/>
+    <Parameter name="Upper Corner" type="Array(double)" value="{0.45, 0.35, 0.2}"/>
+  </ParameterList>
+  <ParameterList name="Probes">
+    <Parameter name="Reference Height" type="double" value="0.1"/>
+    <Parameter name="Sample Interval" type="double" value="0.01"/>
+  </ParameterList>
+  <ParameterList name="Output">
+    <Parameter name="Snapshot Interval" type="double" value="0"/>
+  </ParameterList>
+</ParameterList>
+"""
+
 
 def write_inputs(work):
     # The bed: -0.1 m for x < 0.4, a bank at +0.05 m beyond; nodes every 5 mm.
@@ -103,6 +144,8 @@ def write_inputs(work):
     write_prism_stl(f"{work}/deck.stl", [(0.1, -0.07), (0.2, -0.07), (0.2, -0.04), (0.1, -0.04)])
     with open(f"{work}/deck.xml", "w") as f:
         f.write(DECK)
+    with open(f"{work}/tank_obstacle.xml", "w") as f:
+        f.write(TANK)
     for name, mesh in (("wall", "seawall"), ("wedge", "wedge"), ("deck", "deck")):
         with open(f"{work}/deck_{name}_mesh.xml", "w") as f:
             f.write(DECK.replace('value="wall.geojson"', 'value=""')
@@ -191,6 +234,20 @@ def check_deck(path):
         sys.exit("FAIL: deck: a sideways force in a symmetric channel")
 
 
+def check_obstacle(path):
+    names = open(path).readline().lstrip("# ").strip().split(", ")
+    data = np.loadtxt(path, delimiter=",", comments="#")
+    fx, fy = (data[:, names.index(f"obstacle F{c}[N]")] for c in "xy")
+    expected = -0.5 * RHO * G * D * D * 0.3
+    print(f"tank obstacle (EISPH): mean Fx {fx.mean():.3f} N against {expected:.3f} N, "
+          f"{100 * (fx.mean() / expected - 1):+.1f} % (bound 10 %), range {fx.min():.3f}-{fx.max():.3f} N; "
+          f"max |Fy| {np.abs(fy).max():.2e} N")
+    if abs(fx.mean() / expected - 1) > 0.10:
+        sys.exit("FAIL: tank obstacle: the mean force is off hydrostatics by more than 10 %")
+    if np.abs(fy).max() > 1e-6 * abs(expected):
+        sys.exit("FAIL: tank obstacle: a sideways force in a symmetric tank")
+
+
 def main():
     nami, work, mpiexec = sys.argv[1:4]
     flags = sys.argv[4:]
@@ -211,6 +268,7 @@ def main():
     check(run(nami, work, mpiexec, flags, 2, "ISPH"), "ISPH")
     check_wedge(run(nami, work, mpiexec, flags, 2, "EISPH", "deck_wedge_mesh.xml"))
     check_deck(run(nami, work, mpiexec, flags, 2, "EISPH", "deck_deck_mesh.xml"))
+    check_obstacle(run(nami, work, mpiexec, flags, 2, "EISPH", "tank_obstacle.xml"))
     print("PASS")
 
 

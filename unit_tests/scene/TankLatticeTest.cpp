@@ -6,13 +6,17 @@
 // walls around that box, `layers` deep and up to the rim, holds a wall or
 // dummy particle: the walls are closed at every edge and corner. (Boxes
 // rounded each on its own lattice left a seam at the corners, through which
-// fluid leaked.) Built at 1, 2 and 3 ranks.
+// fluid leaked.) The obstacle's particles, and only they, are building 1
+// (fields::building), which the force probe measures. Built at 1, 2 and 3
+// ranks.
 #include <array>
 #include <cmath>
 #include <functional>
 #include <map>
 #include <set>
+#include <utility>
 
+#include <Teuchos_CommHelpers.hpp>
 #include <Teuchos_DefaultComm.hpp>
 #include <Teuchos_UnitTestHarness.hpp>
 
@@ -89,6 +93,29 @@ void checkTankIsOneLattice(Teuchos::FancyOStream& out, bool& success)
   TEST_EQUALITY(fluidOutside, 0);
   TEST_COMPARE(wallSites, >, 0);
   TEST_EQUALITY(missing, 0);
+
+  // The obstacle on the lattice: sites 1-2 along x (0.06 and 0.17 go to the
+  // planes 0.05 and 0.15), 2-4 along y, 0-2 up: 18 particles in 3D, 6 in 2D.
+  const int from[3] = {1, 2, 0}, to[3] = {2, 4, 2};
+  TEST_ASSERT(particles->hasField(fields::building));
+  if (!particles->hasField(fields::building)) return;
+  const ConstFieldView x = std::as_const(*particles).field(fields::position);
+  const ConstFieldView kind = std::as_const(*particles).field(fields::kind);
+  const ConstFieldView tag = std::as_const(*particles).field(fields::building);
+  long long counts[2] = {0, 0}, totals[2] = {0, 0};  // tagged, tagged wrongly or missed
+  for (int i = 0; i < particles->numOwned(); ++i) {
+    bool inObstacle = kind(i) != static_cast<double>(ParticleKind::Fluid);
+    for (int a = 0; a < Dim; ++a) {
+      const int site = static_cast<int>(std::lround(x(i, a) / dx - 0.5)), axis = a == up ? 2 : a;
+      inObstacle = inObstacle && site >= from[axis] && site <= to[axis];
+    }
+    counts[0] += tag(i) == 1.0;
+    counts[1] += (tag(i) == 1.0) != inObstacle || (tag(i) != 0.0 && tag(i) != 1.0);
+  }
+  Teuchos::reduceAll(*particles->comm(), Teuchos::REDUCE_SUM, 2, counts, totals);
+  out << "obstacle particles tagged as building 1: " << totals[0] << ", wrongly tagged or missed " << totals[1] << "\n";
+  TEST_EQUALITY(totals[0], Dim == 3 ? 18 : 6);
+  TEST_EQUALITY(totals[1], 0);
 }
 
 TEUCHOS_UNIT_TEST(TankLattice, OneLatticeAndClosedWalls2D)
