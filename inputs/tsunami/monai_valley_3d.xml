@@ -14,7 +14,10 @@
      fluid and 2.1 million particles in all, far more than this 2-core
      machine runs for 25 s; Scene/Particle Spacing = 0.005, 0.004, 0.003
      (8, 16, 39 million fluid particles) are the cluster runs
-     (doc/performance.md gives their cost).
+     (doc/performance.md gives their cost). The full verification suite runs
+     Scene/Particle Spacing = 0.025 with Cell Size 0.05 (176,808 particles,
+     66,338 fluid; verification/cases/monai_valley), what this machine runs
+     in under an hour.
        mpirun -np 2 build/drivers/nami inputs/tsunami/monai_valley_3d.xml  (with the dry-run option first) -->
 <ParameterList name="Nami">
   <Parameter name="Dimension" type="int" value="3"/>

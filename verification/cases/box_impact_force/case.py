@@ -30,6 +30,15 @@ peak without a bound).
 
 Runs (full suite only), to t = 0.7 s: EISPH at dx = 0.55/12 and 0.55/20,
 ISPH at 0.55/12.
+
+Measured (2 ranks, 2026-12-17, sharing the machine with another run): the
+impulse 57 % short (EISPH 0.55/12), 59 % (ISPH 0.55/12) and 39 % (EISPH
+0.55/20), order 0.75 in dx; the peak 11, 7 and 9 % low. The runs' own
+sensors integrated give 1.49, 1.54 and 1.15 times their force on the box:
+at these spacings the centre-line pressure overstates the face's mean, so
+part of the gap is the reference's width assumption; the rest is the
+pressure, which arrives 25-30 ms late and stays at 60-70 % of the
+laboratory's after the impact (verification/findings.md).
 """
 import os
 from pathlib import Path
