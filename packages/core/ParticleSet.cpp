@@ -138,10 +138,15 @@ template <int Dim>
 void ParticleSet<Dim>::redistribute(const Redistribution& plan)
 {
   const int me = comm_->getRank();
-  std::vector<GlobalId> overlapIds(plan.owned);
-  overlapIds.insert(overlapIds.end(), plan.ghosts.begin(), plan.ghosts.end());
+  halo_ = Teuchos::null;  // the old ghosts' plan, not needed for the move
   auto newOwned = mapOf<Map>(plan.owned, comm_);
-  auto newOverlap = mapOf<Map>(overlapIds, comm_);
+  auto newOverlap = [&] {
+    std::vector<GlobalId> overlapIds;
+    overlapIds.reserve(plan.owned.size() + plan.ghosts.size());
+    overlapIds.insert(overlapIds.end(), plan.owned.begin(), plan.owned.end());
+    overlapIds.insert(overlapIds.end(), plan.ghosts.begin(), plan.ghosts.end());
+    return mapOf<Map>(overlapIds, comm_);
+  }();
 
   // Entries this rank does not own now arrive from their current owner, in
   // target order: exactly the "remote" IDs of Tpetra's Import, so no

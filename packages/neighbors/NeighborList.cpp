@@ -16,6 +16,12 @@ std::size_t NeighborList<Dim>::bytes() const
          (firstWord_.capacity() + offsets_.capacity()) * sizeof(std::size_t) + mask_.capacity() * sizeof(std::uint64_t);
 }
 
+template <int Dim>
+void NeighborList<Dim>::release()
+{
+  *this = NeighborList();
+}
+
 namespace {
 // Each global cell is split into refine^Dim sub-cells for the search: the
 // (2 refine + 1)^Dim stencil then covers 15.6 R^3 instead of 27 R^3 in 3D.

@@ -51,6 +51,9 @@ class NeighborList {
   std::size_t numPairs() const { return numPairs_; }
   /// Bytes held between rebuilds.
   std::size_t bytes() const;
+  /// Frees every row (numRows() becomes 0): for a rebuild, whose migration
+  /// would otherwise hold the old rows beside the fields it moves.
+  void release();
 
   /// f(j) for each neighbour j of owned particle i, in the row's fixed order.
   template <class F>

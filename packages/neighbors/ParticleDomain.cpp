@@ -6,6 +6,7 @@
 #include <Teuchos_CommHelpers.hpp>
 #include <Teuchos_TimeMonitor.hpp>
 
+#include "core/FreedMemory.hpp"
 #include "neighbors/RedistributionPlanner.hpp"
 
 namespace nami {
@@ -70,6 +71,7 @@ void ParticleDomain<Dim>::migrate(const std::vector<GlobalId>& discard)
     Teuchos::TimeMonitor timer(*Teuchos::TimeMonitor::getNewTimer("Nami: rebuild: migrate + ghosts"));
     particles_.redistribute(result.plan);
   }
+  releaseFreedMemory();
   lastRemoved_.insert(lastRemoved_.end(), result.removedIds.begin(), result.removedIds.end());
   lastDeleted_.insert(lastDeleted_.end(), result.deletedIds.begin(), result.deletedIds.end());
   const GlobalId mine[3] = {result.removedLocal, result.deletedLocal, result.discardedLocal};
@@ -91,6 +93,10 @@ void ParticleDomain<Dim>::rebuild(std::vector<GlobalId> discard)
   discard.insert(discard.end(), pending_.begin(), pending_.end());
   pending_.clear();
   std::sort(discard.begin(), discard.end());
+  // The old rows and reference positions mean nothing once particles move:
+  // freed first, they do not add to the migration's peak memory.
+  list_.release();
+  positionsAtRebuild_ = std::vector<double>();
   migrate(discard);
   if (particles_.comm()->getSize() > 1) {
     // Hysteresis: against the balance the last partition reached, so that a
@@ -109,6 +115,7 @@ void ParticleDomain<Dim>::rebuild(std::vector<GlobalId> discard)
     Teuchos::TimeMonitor timer(*Teuchos::TimeMonitor::getNewTimer("Nami: rebuild: neighbour list"));
     list_.build(particles_, grid_, settings_.support + settings_.skin, settings_.neighborStorage);
   }
+  releaseFreedMemory();
 
   const ConstFieldView x = particles_.field(fields::position);
   positionsAtRebuild_.resize(static_cast<std::size_t>(particles_.numOwned()) * Dim);

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <utility>
 
 #include <Teuchos_Comm.hpp>
 
@@ -20,11 +21,13 @@ struct Record {
   int source;
 };
 
-std::vector<Record> exchangeRecords(const std::vector<std::vector<Record>>& outgoing, MPI_Comm comm)
+// Sends outgoing[r] to rank r for every r but this one (its own records
+// stay where they are, most of them) and returns what the others sent here.
+std::vector<Record> exchangeRecords(std::vector<std::vector<Record>>& outgoing, int me, MPI_Comm comm)
 {
   const int size = static_cast<int>(outgoing.size());
   std::vector<int> sendCounts(size), recvCounts(size), sendOffsets(size + 1, 0), recvOffsets(size + 1, 0);
-  for (int r = 0; r < size; ++r) sendCounts[r] = static_cast<int>(outgoing[r].size() * sizeof(Record));
+  for (int r = 0; r < size; ++r) sendCounts[r] = r == me ? 0 : static_cast<int>(outgoing[r].size() * sizeof(Record));
   MPI_Alltoall(sendCounts.data(), 1, MPI_INT, recvCounts.data(), 1, MPI_INT, comm);
   for (int r = 0; r < size; ++r) {
     sendOffsets[r + 1] = sendOffsets[r] + sendCounts[r];
@@ -32,7 +35,10 @@ std::vector<Record> exchangeRecords(const std::vector<std::vector<Record>>& outg
   }
   std::vector<Record> send(sendOffsets[size] / sizeof(Record));
   for (int r = 0; r < size; ++r)
-    std::copy(outgoing[r].begin(), outgoing[r].end(), send.begin() + sendOffsets[r] / sizeof(Record));
+    if (r != me) {
+      std::copy(outgoing[r].begin(), outgoing[r].end(), send.begin() + sendOffsets[r] / sizeof(Record));
+      outgoing[r] = std::vector<Record>();
+    }
   std::vector<Record> received(recvOffsets[size] / sizeof(Record));
   MPI_Alltoallv(send.data(), sendCounts.data(), sendOffsets.data(), MPI_BYTE, received.data(), recvCounts.data(),
                 recvOffsets.data(), MPI_BYTE, comm);
@@ -54,6 +60,9 @@ RedistributionResult<Dim> planRedistribution(const ParticleSet<Dim>& particles, 
 
   RedistributionResult<Dim> result;
   std::vector<std::vector<Record>> outgoing(size);
+  // Most particles stay: room for them all, so that the largest list is not
+  // grown by doubling.
+  outgoing[me].reserve(static_cast<std::size_t>(particles.numOwned()) + particles.numOwned() / 16);
   std::vector<int> ghostRanks;
   for (int i = 0; i < particles.numOwned(); ++i) {
     if (!discard.empty() && std::binary_search(discard.begin(), discard.end(), particles.id(i))) {
@@ -84,7 +93,12 @@ RedistributionResult<Dim> planRedistribution(const ParticleSet<Dim>& particles, 
     for (int r : ghostRanks) outgoing[r].push_back(record);
   }
 
-  std::vector<Record> received = exchangeRecords(outgoing, rawMpiComm(comm));
+  std::vector<Record> received = std::move(outgoing[me]);
+  {
+    const std::vector<Record> remote = exchangeRecords(outgoing, me, rawMpiComm(comm));
+    received.insert(received.end(), remote.begin(), remote.end());
+  }
+  outgoing.clear();
   auto ownedEnd = std::partition(received.begin(), received.end(), [me](const Record& r) { return r.owner == me; });
   std::sort(received.begin(), ownedEnd, [](const Record& a, const Record& b) {
     return a.cellKey != b.cellKey ? a.cellKey < b.cellKey : a.id < b.id;
@@ -93,6 +107,12 @@ RedistributionResult<Dim> planRedistribution(const ParticleSet<Dim>& particles, 
             [](const Record& a, const Record& b) { return a.owner != b.owner ? a.owner < b.owner : a.id < b.id; });
 
   Redistribution& plan = result.plan;
+  const auto numOwnedNext = static_cast<std::size_t>(ownedEnd - received.begin());
+  plan.owned.reserve(numOwnedNext);
+  plan.ownedSource.reserve(numOwnedNext);
+  plan.ghosts.reserve(received.size() - numOwnedNext);
+  plan.ghostOwner.reserve(received.size() - numOwnedNext);
+  plan.ghostSource.reserve(received.size() - numOwnedNext);
   for (auto it = received.begin(); it != ownedEnd; ++it) {
     plan.owned.push_back(it->id);
     plan.ownedSource.push_back(it->source);

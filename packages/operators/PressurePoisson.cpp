@@ -107,6 +107,18 @@ void PressurePoisson<Dim>::prepare(ParticleSet<Dim>& particles, const NeighborLi
 }
 
 template <int Dim>
+void PressurePoisson<Dim>::release()
+{
+  rows_ = std::vector<PressureRow>();
+  source_ = std::vector<double>();
+  boundaryInverseNorm_ = std::vector<double>();
+  coefficientSum_ = std::vector<double>();
+  pressureSum_ = std::vector<double>();
+  hasPressureSums_ = false;
+  loop_.reset();
+}
+
+template <int Dim>
 std::size_t PressurePoisson<Dim>::bytes() const
 {
   const std::size_t values =

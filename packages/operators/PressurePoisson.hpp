@@ -83,6 +83,10 @@ class PressurePoisson {
   /// c_b, the boundary normalisation and, when asked for, the pressure sums)
   /// and the neighbour loop.
   std::size_t bytes() const;
+  /// Frees the rows (numRows() becomes 0) until the next prepare(): before a
+  /// neighbour rebuild, which makes them stale and whose migration would hold
+  /// them beside the fields it moves.
+  void release();
 
   /// Calls visit(j, A_ij) for the neighbours of fluid row i.
   template <class Visit>

@@ -19,6 +19,7 @@ class EisphSolver : public PressureSolver<Dim> {
                            bool patternChanged) override;
   /// One scratch value per row: no matrix, no Krylov vectors.
   std::size_t bytes() const override { return next_.capacity() * sizeof(double); }
+  void releaseForRebuild() override { next_ = std::vector<double>(); }
 
  private:
   int sweeps_;

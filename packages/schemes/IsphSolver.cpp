@@ -35,6 +35,8 @@ class Preconditioner {
   virtual void patternChanged(const Teuchos::RCP<Matrix>& matrix) = 0;
   virtual void valuesChanged() = 0;
   virtual Teuchos::RCP<Operator> op() const = 0;
+  /// Drops the set-up and the matrix it holds; patternChanged() comes next.
+  virtual void release() = 0;
   /// Bytes beyond the matrix (factors, coarse levels, work vectors); estimated.
   virtual std::size_t bytes(std::size_t matrixBytes, std::size_t rows) const = 0;
 };
@@ -58,6 +60,7 @@ class Ifpack2Preconditioner : public Preconditioner {
   }
   void valuesChanged() override { prec_->compute(); }
   Teuchos::RCP<Operator> op() const override { return prec_; }
+  void release() override { prec_ = Teuchos::null; }
   std::size_t bytes(std::size_t matrixBytes, std::size_t rows) const override
   {
     // Incomplete factorisations hold factors about the matrix's size; the
@@ -95,6 +98,11 @@ class MueLuPreconditioner : public Preconditioner {
     }
   }
   Teuchos::RCP<Operator> op() const override { return prec_; }
+  void release() override
+  {
+    prec_ = Teuchos::null;
+    matrix_ = Teuchos::null;
+  }
   std::size_t bytes(std::size_t matrixBytes, std::size_t rows) const override
   {
     // The coarse matrices (operator complexity - 1 times the fine one), the
@@ -188,6 +196,19 @@ IsphSolver<Dim>::IsphSolver(const Teuchos::ParameterList& linearSolver, const Te
 
 template <int Dim>
 IsphSolver<Dim>::~IsphSolver() = default;
+
+template <int Dim>
+void IsphSolver<Dim>::releaseForRebuild()
+{
+  // The matrix, the preconditioner's set-up and the solver's linear problem
+  // (which holds both) are made again for the new rows after the rebuild; a
+  // fresh solver manager is the one way to make Belos let go of its problem.
+  Trilinos& t = *t_;
+  t.system.release();
+  if (t.preconditioner) t.preconditioner->release();
+  Belos::SolverFactory<double, MV, Operator> factory;
+  t.solver = factory.create(t.solverType, t.solverParameters);
+}
 
 template <int Dim>
 std::size_t IsphSolver<Dim>::bytes() const

@@ -37,6 +37,8 @@ class IsphSolver : public PressureSolver<Dim> {
   /// Bytes held on this rank: the matrix and its slot table (counted), the
   /// Krylov vectors and the preconditioner (estimated from their kind).
   std::size_t bytes() const override;
+  /// Drops the matrix, the preconditioner and the Krylov solver's problem.
+  void releaseForRebuild() override;
 
  private:
   struct Trilinos;

@@ -60,6 +60,13 @@ void PressureMatrix<Dim>::buildPattern(const ParticleSet<Dim>& particles, const 
 }
 
 template <int Dim>
+void PressureMatrix<Dim>::release()
+{
+  matrix_ = Teuchos::null;
+  rhs_ = Teuchos::null;
+}
+
+template <int Dim>
 void PressureMatrix<Dim>::assemble(const ParticleSet<Dim>& particles, const PressurePoisson<Dim>& rows)
 {
   // The values go straight into the fill-complete matrix's own storage: the

@@ -46,6 +46,9 @@ class PressureMatrix {
   void assemble(const ParticleSet<Dim>& particles, const PressurePoisson<Dim>& rows);
 
   bool hasPattern() const;
+  /// Frees the matrix and the right-hand side: hasPattern() is false until
+  /// the next buildPattern().
+  void release();
   const Teuchos::RCP<Matrix>& matrix() const { return matrix_; }
   const Teuchos::RCP<MultiVector>& rightHandSide() const { return rhs_; }
   /// Bytes of the matrix (values, columns, row offsets) and the right-hand side.

@@ -28,6 +28,9 @@ class PressureSolver {
   /// Bytes this solver holds on this rank beyond the particle fields (matrix,
   /// preconditioner, Krylov and scratch vectors).
   virtual std::size_t bytes() const = 0;
+  /// Frees what the next solve() makes again anyway after a neighbour
+  /// rebuild (scratch sized by the old rows), before that rebuild.
+  virtual void releaseForRebuild() {}
 };
 
 }  // namespace nami

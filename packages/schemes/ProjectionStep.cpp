@@ -46,6 +46,10 @@ bool ProjectionStep<Dim>::refreshNeighbours()
 {
   Teuchos::TimeMonitor t(timer("Nami: neighbours (rebuild or ghost refresh)"));
   if (domain_.needsRebuild()) {
+    // Stale after the rebuild and made again in this step: freed first, so
+    // that the migration's peak memory does not include them.
+    poisson_.release();
+    solver_->releaseForRebuild();
     domain_.rebuild();
     return true;
   }

@@ -39,8 +39,9 @@ constexpr double gib = 1024.0 * 1024.0 * 1024.0;
 // at 1.2e5 particles, 2 ranks, index storage: measured 638 bytes above
 // start-up, model 640) and 18 in 3D, calibrated where the estimate decides
 // whether a run fits: the SPHERIC deck on 2 ranks in compact storage
-// measured 349 bytes at 4.9e7 particles and 370 at 3.0e7 (model 376), 519 at
-// 1e6 (the rebuild's and passes' transients weigh more on a small run).
+// measured 349 bytes at 4.9e7 particles and 363-370 at 3.0e7 (model 376),
+// 392-403 at 1e6 (the rebuild's and passes' transients weigh more on a small
+// run; doc/performance.md).
 // ISPH adds its matrix, n entries a row with value and
 // column (12 bytes each, schemes/PressureMatrix.hpp), and k vectors: the
 // GMRES basis of k = Num Blocks, or about 5 for CG and the other short

@@ -6,7 +6,8 @@
 // many of them across a periodic face (wrapped, none removed). The compact
 // storage (the domain's default) and the index storage must give the same
 // rows in the same order; a wide support makes stencil runs of more than
-// the 64 candidates one mask word holds.
+// the 64 candidates one mask word holds. A released list, built again, has
+// the rows it had.
 #include <algorithm>
 #include <map>
 
@@ -122,6 +123,36 @@ void checkAgainstBruteForce(double jitter, const std::string& periodicAxes, Teuc
   TEST_COMPARE(domain.counters().wrapped, >, 0);
 }
 
+// release() frees every row; a build afterwards gives the rows it had.
+template <int Dim>
+void checkReleaseAndBuildAgain(Teuchos::FancyOStream& out, bool& success)
+{
+  auto comm = Teuchos::DefaultComm<int>::getComm();
+  const double dx = Dim == 2 ? 0.025 : 0.08;
+  auto particles = testing::makeBlock<Dim>(comm, dx, 0.3);
+  ParticleDomain<Dim> domain(*particles, testing::unitDomain<Dim>(2.6 * dx, 0.3 * dx));
+  domain.rebuild();
+  const auto rowsById = [&](const NeighborList<Dim>& list) {
+    std::vector<std::vector<GlobalId>> rows(list.numRows());
+    for (int i = 0; i < list.numRows(); ++i)
+      list.forEachNeighbor(i, [&](int j) { rows[i].push_back(particles->id(j)); });
+    return rows;
+  };
+  NeighborList<Dim> list;
+  list.build(*particles, domain.grid(), domain.neighbors().radius());
+  const auto before = rowsById(list);
+  const std::size_t held = list.bytes();
+  list.release();
+  out << "rows " << before.size() << ", bytes " << held << " held, " << list.bytes() << " released\n";
+  TEST_EQUALITY_CONST(list.numRows(), 0);
+  TEST_EQUALITY_CONST(list.numPairs(), 0u);
+  TEST_EQUALITY(list.bytes(), NeighborList<Dim>().bytes());
+  list.build(*particles, domain.grid(), domain.neighbors().radius());
+  TEST_EQUALITY(list.numRows(), particles->numOwned());
+  TEST_ASSERT(rowsById(list) == before);
+  TEST_ASSERT(rowsById(domain.neighbors()) == before);
+}
+
 template <int Dim>
 void checkGhostRefresh(Teuchos::FancyOStream& out, bool& success)
 {
@@ -202,6 +233,16 @@ TEUCHOS_UNIT_TEST(NeighborList, WideSupportCloudMatchesBruteForce3D)
 {
   checkAgainstBruteForce<3>(0.5, "", out, success, 4.0);
 }
+TEUCHOS_UNIT_TEST(NeighborList, ReleaseThenBuildGivesTheSameRows2D)
+{
+  checkReleaseAndBuildAgain<2>(out, success);
+}
+
+TEUCHOS_UNIT_TEST(NeighborList, ReleaseThenBuildGivesTheSameRows3D)
+{
+  checkReleaseAndBuildAgain<3>(out, success);
+}
+
 TEUCHOS_UNIT_TEST(Ghosts, RefreshCopiesOwnedValues2D)
 {
   checkGhostRefresh<2>(out, success);

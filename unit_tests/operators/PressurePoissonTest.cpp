@@ -246,6 +246,32 @@ TEUCHOS_UNIT_TEST(PressurePoisson, DensityInvarianceTerm)
   TEST_COMPARE(worst, <=, 4 * eps);  // two roundings each way, the divergence exactly 0
 }
 
+// release() frees the rows until the next prepare(), which forms the same
+// rows again: a rebuild relies on both.
+TEUCHOS_UNIT_TEST(PressurePoisson, ReleasedRowsArePreparedAgainUnchanged)
+{
+  auto sim = makeLatticeBlock<2>(Teuchos::DefaultComm<int>::getComm(), 0.02, rho0);
+  const double support = sim->kernel().support();
+  perturbDensity(*sim, [&](int i) { return depthInUnitBox(sim->particles(), i) > support; });
+  PressurePoisson<2> rows(settings<2>(0.01), sim->kernel());
+  rows.prepare(sim->particles(), sim->domain().neighbors(), dt, true);
+  std::vector<double> before;
+  for (int i = 0; i < rows.numRows(); ++i)
+    before.insert(before.end(), {static_cast<double>(rows.row(i)), rows.source(i), rows.coefficientSum(i)});
+  const std::size_t held = rows.bytes();
+  rows.release();
+  out << "rows " << before.size() / 3 << ", bytes " << held << " held, " << rows.bytes() << " released\n";
+  TEST_EQUALITY_CONST(rows.numRows(), 0);
+  TEST_ASSERT(!rows.hasPressureSums());
+  TEST_EQUALITY_CONST(rows.bytes(), 0u);
+  rows.prepare(sim->particles(), sim->domain().neighbors(), dt, true);
+  std::vector<double> after;
+  for (int i = 0; i < rows.numRows(); ++i)
+    after.insert(after.end(), {static_cast<double>(rows.row(i)), rows.source(i), rows.coefficientSum(i)});
+  TEST_COMPARE(before.size(), >, 0u);
+  TEST_ASSERT(after == before);
+}
+
 // A periodic box: no surface and no boundary row, so sum_i m_i B_i = 0 is
 // the condition for a solution and prepare() removes the mass-weighted mean.
 TEUCHOS_UNIT_TEST(PressurePoisson, ClosedBoxLosesTheMeanOfItsSource)
