@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <limits>
+#include <stdexcept>
 #include <utility>
 
 #include <Teuchos_Comm.hpp>
@@ -23,25 +25,37 @@ struct Record {
 
 // Sends outgoing[r] to rank r for every r but this one (its own records
 // stay where they are, most of them) and returns what the others sent here.
+// Counted in records (an MPI type of sizeof(Record) bytes), so that a rank
+// may send and receive up to 2^31 - 1 of them; more is an error, not a
+// wrapped count.
 std::vector<Record> exchangeRecords(std::vector<std::vector<Record>>& outgoing, int me, MPI_Comm comm)
 {
   const int size = static_cast<int>(outgoing.size());
+  const auto checked = [](long long n) {
+    if (n > std::numeric_limits<int>::max())
+      throw std::overflow_error("rebuild plan: more than 2^31 - 1 particle records to exchange on one rank");
+    return static_cast<int>(n);
+  };
   std::vector<int> sendCounts(size), recvCounts(size), sendOffsets(size + 1, 0), recvOffsets(size + 1, 0);
-  for (int r = 0; r < size; ++r) sendCounts[r] = r == me ? 0 : static_cast<int>(outgoing[r].size() * sizeof(Record));
+  for (int r = 0; r < size; ++r) sendCounts[r] = r == me ? 0 : checked(static_cast<long long>(outgoing[r].size()));
   MPI_Alltoall(sendCounts.data(), 1, MPI_INT, recvCounts.data(), 1, MPI_INT, comm);
   for (int r = 0; r < size; ++r) {
-    sendOffsets[r + 1] = sendOffsets[r] + sendCounts[r];
-    recvOffsets[r + 1] = recvOffsets[r] + recvCounts[r];
+    sendOffsets[r + 1] = checked(static_cast<long long>(sendOffsets[r]) + sendCounts[r]);
+    recvOffsets[r + 1] = checked(static_cast<long long>(recvOffsets[r]) + recvCounts[r]);
   }
-  std::vector<Record> send(sendOffsets[size] / sizeof(Record));
+  std::vector<Record> send(sendOffsets[size]);
   for (int r = 0; r < size; ++r)
     if (r != me) {
-      std::copy(outgoing[r].begin(), outgoing[r].end(), send.begin() + sendOffsets[r] / sizeof(Record));
+      std::copy(outgoing[r].begin(), outgoing[r].end(), send.begin() + sendOffsets[r]);
       outgoing[r] = std::vector<Record>();
     }
-  std::vector<Record> received(recvOffsets[size] / sizeof(Record));
-  MPI_Alltoallv(send.data(), sendCounts.data(), sendOffsets.data(), MPI_BYTE, received.data(), recvCounts.data(),
-                recvOffsets.data(), MPI_BYTE, comm);
+  std::vector<Record> received(recvOffsets[size]);
+  MPI_Datatype recordType;
+  MPI_Type_contiguous(static_cast<int>(sizeof(Record)), MPI_BYTE, &recordType);
+  MPI_Type_commit(&recordType);
+  MPI_Alltoallv(send.data(), sendCounts.data(), sendOffsets.data(), recordType, received.data(), recvCounts.data(),
+                recvOffsets.data(), recordType, comm);
+  MPI_Type_free(&recordType);
   return received;
 }
 }  // namespace
