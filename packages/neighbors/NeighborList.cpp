@@ -159,8 +159,6 @@ void NeighborList<Dim>::build(const ParticleSet<Dim>& particles, const CellGrid<
                               NeighborStorage storage)
 {
   static_assert(reach == refine, "the stencil reaches one cell: refine sub-cells");
-  static std::uint64_t builds = 0;
-  generation_ = ++builds;
   radius_ = radius;
   box_ = grid.periodicBox();
   const int numLocal = particles.numLocal();

@@ -49,9 +49,6 @@ class NeighborList {
   const PeriodicBox<Dim>& box() const { return box_; }
   /// Neighbours over all rows (each pair counted from both sides).
   std::size_t numPairs() const { return numPairs_; }
-  /// A number no other build in this process has had (0 before the first):
-  /// what a user of the rows caches about them is stale when it changes.
-  std::uint64_t generation() const { return generation_; }
   /// Bytes held between rebuilds.
   std::size_t bytes() const;
   /// Frees every row (numRows() becomes 0): for a rebuild, whose migration
@@ -101,7 +98,6 @@ class NeighborList {
   NeighborStorage storage_ = NeighborStorage::Compact;
   int numRows_ = 0;
   std::size_t numPairs_ = 0;
-  std::uint64_t generation_ = 0;
   // Compact:
   std::vector<int> cellOfRow_;             ///< sub-cell of each owned particle
   std::vector<int> cellStart_;             ///< first sorted entry of each sub-cell, and the end

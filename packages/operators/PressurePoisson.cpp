@@ -50,15 +50,6 @@ void PressurePoisson<Dim>::prepare(ParticleSet<Dim>& particles, const NeighborLi
   pressureSum_.assign(pressureSums ? n : 0, 0.0);
   const double rho0 = settings_.referenceDensity;
   const double relaxation = settings_.densityRelaxation / (dt * dt);
-  // Kinds are fixed between rebuilds unless open boundaries turn buffer
-  // particles into fluid: then every wall row is visited at every step.
-  const bool fixedKinds = !p.hasField(fields::openBoundary);
-  if (fixedKinds && (list.generation() != wetGeneration_ || wetRow_.size() != static_cast<std::size_t>(n))) {
-    wetRow_.assign(n, 0);
-    for (int i = 0; i < n; ++i)
-      if (kind_(i) != fluidKind) list.forEachNeighbor(i, [&](int j) { wetRow_[i] |= kind_(j) == fluidKind ? 1 : 0; });
-    wetGeneration_ = list.generation();
-  }
   for (int i = 0; i < n; ++i) {
     if (kind_(i) == fluidKind) {
       if (isSurface(i)) continue;  // free surface: P = 0
@@ -95,8 +86,6 @@ void PressurePoisson<Dim>::prepare(ParticleSet<Dim>& particles, const NeighborLi
       rows_[i] = PressureRow::Fluid;
       source_[i] = rho0 / dt * divergence + relaxation * (rho0 - rho(i));  // seed eq. (13)
     } else {
-      rows_[i] = PressureRow::Boundary;
-      if (fixedKinds && !wetRow_[i]) continue;  // no fluid in reach: P_b = c_b = 0
       double norm = 0.0, hydrostatic = 0.0;
       Point<Dim> g = settings_.gravity;
       if (movingWalls)
@@ -107,6 +96,7 @@ void PressurePoisson<Dim>::prepare(ParticleSet<Dim>& particles, const NeighborLi
         for (int a = 0; a < Dim; ++a) gr += g[a] * rij[a];
         hydrostatic += rho(j) * gr * W;
       });
+      rows_[i] = PressureRow::Boundary;
       if (norm > 0.0) {
         boundaryInverseNorm_[i] = 1.0 / norm;
         source_[i] = hydrostatic / norm;
@@ -124,8 +114,6 @@ void PressurePoisson<Dim>::release()
   boundaryInverseNorm_ = std::vector<double>();
   coefficientSum_ = std::vector<double>();
   pressureSum_ = std::vector<double>();
-  wetRow_ = std::vector<unsigned char>();
-  wetGeneration_ = 0;
   hasPressureSums_ = false;
   loop_.reset();
 }
@@ -135,8 +123,7 @@ std::size_t PressurePoisson<Dim>::bytes() const
 {
   const std::size_t values =
       source_.capacity() + boundaryInverseNorm_.capacity() + coefficientSum_.capacity() + pressureSum_.capacity();
-  return rows_.capacity() * sizeof(PressureRow) + wetRow_.capacity() + values * sizeof(double) +
-         (loop_ ? sizeof(NeighborLoop<Dim>) : 0);
+  return rows_.capacity() * sizeof(PressureRow) + values * sizeof(double) + (loop_ ? sizeof(NeighborLoop<Dim>) : 0);
 }
 
 template <int Dim>

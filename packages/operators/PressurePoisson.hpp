@@ -25,7 +25,6 @@
 // Asked for them, prepare() also forms each fluid row's sum_j A_ij and
 // sum_j A_ij P_j from the current pressure in the same pass over the pairs:
 // all that EISPH's (first) sweep needs, so that it costs no pass of its own.
-#include <cstdint>
 #include <vector>
 
 #include "core/ParticleSet.hpp"
@@ -81,8 +80,8 @@ class PressurePoisson {
   bool hasDirichletRows() const { return hasDirichletRows_; }
   const PressurePoissonSettings<Dim>& settings() const { return settings_; }
   /// Bytes the rows hold on this rank: the per-row arrays (kind, B_i or
-  /// c_b, the boundary normalisation, the wall rows' fluid flags and, when
-  /// asked for, the pressure sums) and the neighbour loop.
+  /// c_b, the boundary normalisation and, when asked for, the pressure sums)
+  /// and the neighbour loop.
   std::size_t bytes() const;
   /// Frees the rows (numRows() becomes 0) until the next prepare(): before a
   /// neighbour rebuild, which makes them stale and whose migration would hold
@@ -131,13 +130,6 @@ class PressurePoisson {
   std::vector<double> boundaryInverseNorm_;
   std::vector<double> coefficientSum_;
   std::vector<double> pressureSum_;
-  /// Per owned row of the current neighbour list: 1 if a fluid particle is
-  /// among its neighbours (with the skin). A wall or dummy row without one
-  /// has no fluid in its support until the next rebuild, so its P_b = c_b =
-  /// 0 needs no pass over its row; found once per list, not on runs whose
-  /// particles change kind between rebuilds (open boundaries).
-  std::vector<unsigned char> wetRow_;
-  std::uint64_t wetGeneration_ = 0;
   bool hasPressureSums_ = false;
   bool hasDirichletRows_ = true;
   std::unique_ptr<NeighborLoop<Dim>> loop_;
