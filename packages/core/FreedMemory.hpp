@@ -1,5 +1,6 @@
 #pragma once
-// Hands the free pages of the heap back to the operating system.
+// Hands the free pages of the heap back to the operating system, when there
+// are enough of them to matter.
 //
 // glibc keeps memory that a program frees: a large array freed in the middle
 // of the heap stays resident until the pages are reused, so the transient
@@ -7,8 +8,16 @@
 // fields, the list being counted) would add to the peak resident memory of
 // every later phase. Called once those structures are gone (after a
 // migration, after a rebuild), malloc_trim(0) releases every whole free page
-// (madvise), at the cost of a walk of the free lists: microseconds to a few
-// milliseconds, against seconds per rebuild at scale. A no-op elsewhere.
+// (madvise). Its cost is per page, paid twice: the madvise and its TLB
+// flush, then a page fault when the memory is used again; on the
+// development VM about 4 microseconds a page, 12 ms per rebuild of a 2D dam
+// break with 1-4 MB free on a rank, where it doubled the run time. So the
+// pages go back only when the free heap holds at least
+// kFreeHeapWorthReturning: at 1e6 3D particles on two ranks a rebuild frees
+// 20-100 MB per rank (the trim then saves about 7 % of the peak, for 1-3 %
+// of the run time); at 1e4 particles a rank the pages are less than the
+// libraries' own footprint. A no-op outside glibc.
+#include <cstddef>
 #include <cstdlib>  // defines __GLIBC__ on glibc
 #if defined(__GLIBC__)
 #include <malloc.h>
@@ -16,9 +25,14 @@
 
 namespace nami {
 
+/// Free heap bytes (glibc's fordblks) from which releaseFreedMemory trims.
+inline constexpr std::size_t kFreeHeapWorthReturning = std::size_t{32} << 20;
+
 inline void releaseFreedMemory()
 {
-#if defined(__GLIBC__)
+#if defined(__GLIBC__) && __GLIBC_PREREQ(2, 33)
+  if (mallinfo2().fordblks >= kFreeHeapWorthReturning) malloc_trim(0);
+#elif defined(__GLIBC__)
   malloc_trim(0);
 #endif
 }
