@@ -141,7 +141,7 @@ void SnapshotWriter<Dim>::write(const ParticleSet<Dim>& particles, double time, 
   XdmfIndex updated = index_;
   updated.add(
       {fileName(prefix_, step), time, step, static_cast<GlobalId>(block.total), singlePrecision_ ? 4 : 8, attributes});
-  onRootAgreed(*particles.comm(), "cannot update XDMF index \"" + index_.path() + "\"", [&] { updated.save(); });
+  onRootAgreed(*particles.comm(), "cannot update XDMF index \"" + index_.path() + "\"", [&] { updated.append(); });
   index_ = std::move(updated);
 }
 

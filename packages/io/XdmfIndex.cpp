@@ -10,7 +10,9 @@
 #include <stdexcept>
 #include <system_error>
 
-#include <Teuchos_FileInputSource.hpp>
+#include <fcntl.h>
+#include <unistd.h>
+#include <Teuchos_StringInputSource.hpp>
 #include <Teuchos_XMLObject.hpp>
 
 namespace nami {
@@ -76,6 +78,28 @@ void writeGrid(std::ostream& os, const XdmfSnapshot& s)
   os << "      </Grid>\n";
 }
 
+const char* const kHead =
+    "<?xml version=\"1.0\" ?>\n"
+    "<Xdmf Version=\"3.0\">\n"
+    "  <Domain>\n"
+    "    <Grid Name=\"particles\" GridType=\"Collection\" CollectionType=\"Temporal\">\n";
+// The closing tags: what append() writes over.
+const std::string kTail =
+    "    </Grid>\n"
+    "  </Domain>\n"
+    "</Xdmf>\n";
+// The end of one snapshot's grid (the collection's own closes at 4 spaces).
+const std::string kGridEnd = "\n      </Grid>\n";
+
+std::string wholeFile(const std::string& path)
+{
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream text;
+  text << in.rdbuf();
+  if (!in) throw std::runtime_error("cannot be read");
+  return text.str();
+}
+
 const Teuchos::XMLObject& child(const Teuchos::XMLObject& parent, const std::string& tag)
 {
   const int i = parent.findFirstChild(tag);
@@ -121,28 +145,42 @@ XdmfSnapshot parseGrid(const Teuchos::XMLObject& grid)
 
 void XdmfIndex::add(XdmfSnapshot snapshot)
 {
-  snapshots_.erase(std::remove_if(snapshots_.begin(), snapshots_.end(),
-                                  [&](const XdmfSnapshot& s) { return s.file == snapshot.file; }),
-                   snapshots_.end());
+  const auto kept = std::remove_if(snapshots_.begin(), snapshots_.end(),
+                                   [&](const XdmfSnapshot& s) { return s.file == snapshot.file; });
+  if (kept != snapshots_.end()) appendable_ = false;
+  snapshots_.erase(kept, snapshots_.end());
   snapshots_.push_back(std::move(snapshot));
 }
 
 void XdmfIndex::dropAfter(double time)
 {
-  snapshots_.erase(
-      std::remove_if(snapshots_.begin(), snapshots_.end(), [&](const XdmfSnapshot& s) { return s.time > time; }),
-      snapshots_.end());
+  const auto kept =
+      std::remove_if(snapshots_.begin(), snapshots_.end(), [&](const XdmfSnapshot& s) { return s.time > time; });
+  if (kept != snapshots_.end()) appendable_ = false;
+  snapshots_.erase(kept, snapshots_.end());
 }
 
 void XdmfIndex::load()
 {
+  appendable_ = false;
   std::error_code ec;
   if (!std::filesystem::exists(path_, ec)) {
     snapshots_.clear();
     return;
   }
   try {
-    const Teuchos::XMLObject xdmf = Teuchos::FileInputSource(path_).getObject();
+    std::string text = wholeFile(path_);
+    // An append cut short ends inside a grid: closed after its last whole one.
+    const std::string head = kHead;
+    const bool ours = text.compare(0, head.size(), head) == 0;
+    const bool closed =
+        text.size() >= kTail.size() && text.compare(text.size() - kTail.size(), kTail.size(), kTail) == 0;
+    if (ours && !closed) {
+      const auto end = text.rfind(kGridEnd);
+      text = end == std::string::npos ? head : text.substr(0, end + kGridEnd.size());
+      text += kTail;
+    }
+    const Teuchos::XMLObject xdmf = Teuchos::StringInputSource(text).getObject();
     if (xdmf.getTag() != "Xdmf") throw std::runtime_error("the root element is <" + xdmf.getTag() + ">, not <Xdmf>");
     const Teuchos::XMLObject& series = child(child(xdmf, "Domain"), "Grid");
     std::vector<XdmfSnapshot> read;
@@ -154,17 +192,13 @@ void XdmfIndex::load()
   }
 }
 
-void XdmfIndex::save() const
+void XdmfIndex::save()
 {
+  appendable_ = false;
   std::ostringstream os;
-  os << "<?xml version=\"1.0\" ?>\n"
-     << "<Xdmf Version=\"3.0\">\n"
-     << "  <Domain>\n"
-     << "    <Grid Name=\"particles\" GridType=\"Collection\" CollectionType=\"Temporal\">\n";
+  os << kHead;
   for (const XdmfSnapshot& s : snapshots_) writeGrid(os, s);
-  os << "    </Grid>\n"
-     << "  </Domain>\n"
-     << "</Xdmf>\n";
+  os << kTail;
 
   // A failed write (a full disk) leaves the old index as it was.
   const std::string tmp = path_ + ".tmp";
@@ -184,6 +218,53 @@ void XdmfIndex::save() const
   std::error_code ec;
   std::filesystem::rename(tmp, path_, ec);
   if (ec) throw std::runtime_error("cannot rename \"" + tmp + "\" to \"" + path_ + "\": " + ec.message());
+  written_ = snapshots_.size();
+  fileBytes_ = os.str().size();
+  appendable_ = true;
+}
+
+void XdmfIndex::append()
+{
+  if (!appendable_ || written_ > snapshots_.size()) return save();
+  const int fd = ::open(path_.c_str(), O_RDWR);
+  if (fd < 0) return save();
+  // The file must still end as this index left it.
+  std::error_code ec;
+  const std::uintmax_t size = std::filesystem::file_size(path_, ec);
+  std::string end(kTail.size(), '\0');
+  const off_t at = static_cast<off_t>(fileBytes_ - kTail.size());
+  const bool asLeft = !ec && size == fileBytes_ &&
+                      ::pread(fd, end.data(), end.size(), at) == static_cast<ssize_t>(end.size()) && end == kTail;
+  if (!asLeft) {
+    ::close(fd);
+    return save();
+  }
+  std::ostringstream os;
+  for (std::size_t k = written_; k < snapshots_.size(); ++k) writeGrid(os, snapshots_[k]);
+  os << kTail;
+  const std::string text = os.str();
+  errno = 0;
+  std::size_t done = 0;
+  while (done < text.size()) {
+    const ssize_t n = ::pwrite(fd, text.data() + done, text.size() - done, at + static_cast<off_t>(done));
+    if (n <= 0) break;
+    done += static_cast<std::size_t>(n);
+  }
+  if (done < text.size()) {
+    const std::string reason = errno ? std::strerror(errno) : "a short write";
+    // The old end back: the closing tags were overwritten in place, within the old size.
+    const bool restored = ::ftruncate(fd, static_cast<off_t>(fileBytes_)) == 0 &&
+                          ::pwrite(fd, kTail.data(), kTail.size(), at) == static_cast<ssize_t>(kTail.size());
+    ::close(fd);
+    if (!restored) appendable_ = false;
+    throw std::runtime_error("cannot append to XDMF index \"" + path_ + "\": " + reason);
+  }
+  if (::close(fd) != 0) {
+    appendable_ = false;
+    throw std::runtime_error("cannot append to XDMF index \"" + path_ + "\": " + std::strerror(errno));
+  }
+  written_ = snapshots_.size();
+  fileBytes_ += text.size() - kTail.size();
 }
 
 }  // namespace nami

@@ -1,5 +1,7 @@
 nami_add_unit_test(io_snapshot SOURCES SnapshotWriterTest.cpp DEPENDS Nami::io RANKS 1 2 3)
 nami_add_unit_test(io_checkpoint SOURCES CheckpointTest.cpp DEPENDS Nami::io RANKS 1 2 3)
+# The index's file logic, on one process (SnapshotWriter's tests run it at 1-3 ranks).
+nami_add_unit_test(io_xdmf_index SOURCES XdmfIndexTest.cpp DEPENDS Nami::io RANKS 1)
 
 # ParaView opens the series that io_snapshot_np1 wrote: a check by the reader
 # that matters, run only where ParaView's Python (pvpython, or pvbatch as

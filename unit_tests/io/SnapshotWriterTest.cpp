@@ -332,7 +332,10 @@ TEUCHOS_UNIT_TEST(Snapshot, FailedIndexWriteKeepsTheIndex)
   auto particles = testing::makeParticles<2>(comm, 6);
   SnapshotWriter<2> writer(dir, "snap", {fields::pressure});
   writer.write(*particles, 0.0, 0);
-  // The index's temporary file on a full disk: every write to it fails (ENOSPC).
+  writer.write(*particles, 0.1, 1);
+  // The index's temporary file on a full disk: every write to it fails
+  // (ENOSPC). A step written again replaces its entry, so the index is
+  // written whole, through that file (an addition is appended: XdmfIndexTest).
   const std::string tmp = writer.indexPath() + ".tmp";
   if (comm->getRank() == 0) std::filesystem::create_symlink("/dev/full", tmp);
   comm->barrier();
@@ -345,17 +348,17 @@ TEUCHOS_UNIT_TEST(Snapshot, FailedIndexWriteKeepsTheIndex)
   out << message << "\n";
   TEST_ASSERT(message.find("cannot update XDMF index \"" + writer.indexPath() + "\"") != std::string::npos);
   TEST_ASSERT(message.find("No space left on device") != std::string::npos);
-  TEST_EQUALITY(writer.index().snapshots().size(), 1u);
+  TEST_EQUALITY(writer.index().snapshots().size(), 2u);
   XdmfIndex onDisk(writer.indexPath());
   onDisk.load();
-  TEST_EQUALITY(onDisk.snapshots().size(), 1u);
+  TEST_EQUALITY(onDisk.snapshots().size(), 2u);
 
-  // With room again, the next snapshot is listed after the first.
+  // With room again, the next snapshot is listed after the others.
   comm->barrier();
   if (comm->getRank() == 0) std::filesystem::remove(tmp);
   comm->barrier();
   writer.write(*particles, 0.2, 2);
   onDisk.load();
-  TEST_EQUALITY(onDisk.snapshots().size(), 2u);
-  if (onDisk.snapshots().size() == 2) TEST_EQUALITY(onDisk.snapshots()[1].step, 2L);
+  TEST_EQUALITY(onDisk.snapshots().size(), 3u);
+  if (onDisk.snapshots().size() == 3) TEST_EQUALITY(onDisk.snapshots()[2].step, 2L);
 }
