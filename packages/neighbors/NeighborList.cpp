@@ -19,7 +19,9 @@ std::size_t NeighborList<Dim>::bytes() const
 template <int Dim>
 void NeighborList<Dim>::release()
 {
+  const std::size_t pairs = numPairs_;
   *this = NeighborList();
+  pairsBeforeRelease_ = pairs;
 }
 
 namespace {
@@ -258,6 +260,9 @@ void NeighborList<Dim>::build(const ParticleSet<Dim>& particles, const CellGrid<
     offsets_.assign(1, 0);
     offsets_.reserve(numOwned + 1);
     indices_.clear();
+    // After a release the rows start from nothing: sized from the last list
+    // (particles move little between rebuilds), not grown by doubling.
+    indices_.reserve(pairsBeforeRelease_ + pairsBeforeRelease_ / 16);
     withDisplacement(box_, [&](auto displacement) {
       numPairs_ = searchRows<Dim>(numOwned, x, cells, radius * radius, displacement, IndexRows{offsets_, indices_});
     });

@@ -108,6 +108,7 @@ class NeighborList {
   // Indices: the neighbours of row i are indices_[offsets_[i] .. offsets_[i + 1]).
   std::vector<std::size_t> offsets_;
   std::vector<int> indices_;
+  std::size_t pairsBeforeRelease_ = 0;  ///< numPairs() when release() was called: the next rows' size
 };
 
 }  // namespace nami
