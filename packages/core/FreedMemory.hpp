@@ -8,15 +8,15 @@
 // fields, the list being counted) would add to the peak resident memory of
 // every later phase. Called once those structures are gone (after a
 // migration, after a rebuild), malloc_trim(0) releases every whole free page
-// (madvise). Its cost is per page, paid twice: the madvise and its TLB
-// flush, then a page fault when the memory is used again; on the
-// development VM about 4 microseconds a page, 12 ms per rebuild of a 2D dam
-// break with 1-4 MB free on a rank, where it doubled the run time. So the
-// pages go back only when the free heap holds at least
-// kFreeHeapWorthReturning: at 1e6 3D particles on two ranks a rebuild frees
-// 20-100 MB per rank (the trim then saves about 7 % of the peak, for 1-3 %
-// of the run time); at 1e4 particles a rank the pages are less than the
-// libraries' own footprint. A no-op outside glibc.
+// (madvise). It is paid twice: a madvise and its TLB flush for each free
+// chunk, then a page fault when the memory is used again. On the
+// development VM that came to about 12 ms a trim on a rank of the 2D dam
+// break with 1-4 MB free, where trimming at every rebuild doubled the run
+// time (doc/performance.md). So the pages go back only when the free heap
+// holds at least kFreeHeapWorthReturning: at 1e6 3D particles on two ranks
+// a rebuild frees 20-100 MB per rank (the trim then saves about 7 % of the
+// peak, for 1-3 % of the run time); at 1e4 particles a rank the pages are
+// less than the libraries' own footprint. A no-op outside glibc.
 #include <cstddef>
 #include <cstdlib>  // defines __GLIBC__ on glibc
 #if defined(__GLIBC__)
