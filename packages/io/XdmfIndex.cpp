@@ -78,7 +78,7 @@ void writeGrid(std::ostream& os, const XdmfSnapshot& s)
   os << "      </Grid>\n";
 }
 
-const char* const kHead =
+const std::string kHead =
     "<?xml version=\"1.0\" ?>\n"
     "<Xdmf Version=\"3.0\">\n"
     "  <Domain>\n"
@@ -171,13 +171,12 @@ void XdmfIndex::load()
   try {
     std::string text = wholeFile(path_);
     // An append cut short ends inside a grid: closed after its last whole one.
-    const std::string head = kHead;
-    const bool ours = text.compare(0, head.size(), head) == 0;
+    const bool ours = text.compare(0, kHead.size(), kHead) == 0;
     const bool closed =
         text.size() >= kTail.size() && text.compare(text.size() - kTail.size(), kTail.size(), kTail) == 0;
     if (ours && !closed) {
       const auto end = text.rfind(kGridEnd);
-      text = end == std::string::npos ? head : text.substr(0, end + kGridEnd.size());
+      text = end == std::string::npos ? kHead : text.substr(0, end + kGridEnd.size());
       text += kTail;
     }
     const Teuchos::XMLObject xdmf = Teuchos::StringInputSource(text).getObject();
@@ -225,7 +224,7 @@ void XdmfIndex::save()
 
 void XdmfIndex::append()
 {
-  if (!appendable_ || written_ > snapshots_.size()) return save();
+  if (!appendable_) return save();
   const int fd = ::open(path_.c_str(), O_RDWR);
   if (fd < 0) return save();
   // The file must still end as this index left it.
