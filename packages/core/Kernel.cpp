@@ -55,6 +55,7 @@ Kernel<Dim>::Kernel(KernelType type, double smoothingLength)
       h_(smoothingLength),
       invH_(1.0 / smoothingLength),
       sigma_(normalisation(type, Dim) / std::pow(smoothingLength, Dim)),
+      gradientSigma_(sigma_ * invH_ * invH_),
       supportRatio_(supportRatioOf(type))
 {
   if (!(smoothingLength > 0.0))

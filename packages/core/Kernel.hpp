@@ -33,7 +33,7 @@ class Kernel {
 
   /// F(r) = (dW/dr) / r, so that grad_i W(x_i - x_j) = (x_i - x_j) F(|x_i - x_j|).
   /// Finite at r = 0 (its limit), zero beyond the support.
-  double gradientFactor(double r) const { return sigma_ * invH_ * invH_ * shapeDerivativeOverQ(r * invH_); }
+  double gradientFactor(double r) const { return gradientSigma_ * shapeDerivativeOverQ(r * invH_); }
 
  private:
   double shape(double q) const
@@ -87,7 +87,8 @@ class Kernel {
   KernelType type_;
   double h_;
   double invH_;
-  double sigma_;  // normalisation sigma_Dim / h^Dim
+  double sigma_;          // normalisation sigma_Dim / h^Dim
+  double gradientSigma_;  // the gradient factor's prefactor sigma_ / h^2, formed as (sigma_ invH_) invH_
   double supportRatio_;
 };
 

@@ -46,6 +46,11 @@ void declareDomainParameters(Teuchos::ParameterList& valid, int dim)
           "Compact: one bit per candidate of the cell stencil, about 90 bytes per particle in 3D; Indices: 4 bytes "
           "per neighbour (about 570 bytes per particle in 3D, 150 in 2D), pair passes up to 1.5 times as fast "
           "and a 3D step 8-28 % shorter (doc/performance.md); Automatic: Compact in 3D, Indices in 2D");
+  addEnum(neighbors, "Pair Geometry", "Automatic", {"Automatic", "Stored", "Recomputed"},
+          "Whether a projection step forms each pair's distance and kernel gradient once, after its ghost "
+          "refresh, and its pair passes read them (Stored: about 40 bytes per pair in 2D, 48 in 3D), or every "
+          "pass forms them again (Recomputed); the same results to the bit. Automatic: Stored in 2D, Recomputed "
+          "in 3D, where the pairs would hold more than the rest of the run");
 }
 
 NeighborStorage neighborStorageFromName(const std::string& name, int dim)

@@ -6,19 +6,26 @@
 //
 //   forEachPair(i, [&](int j, const double* rij, double r, double F) { ... });
 //   forEachPairAmong(i, [&](int j) { return kind(j) == fluid; }, visit);  // tests j before any geometry
+//
+// Given a current PairGeometry (operators/PairGeometry.hpp) the loop reads
+// the stored r_ij, r and F of the row's pairs instead of forming them from
+// the list: the same values, in the same order.
 #include <cmath>
 
 #include "core/FieldView.hpp"
 #include "core/Kernel.hpp"
 #include "neighbors/NeighborList.hpp"
+#include "operators/PairGeometry.hpp"
 
 namespace nami {
 
 template <int Dim>
 class NeighborLoop {
  public:
-  NeighborLoop(const NeighborList<Dim>& list, ConstFieldView position, const Kernel<Dim>& kernel)
+  NeighborLoop(const NeighborList<Dim>& list, ConstFieldView position, const Kernel<Dim>& kernel,
+               const PairGeometry<Dim>* pairs = nullptr)
       : list_(list),
+        pairs_(pairs),
         box_(list.box()),
         periodic_(box_.any()),
         x_(position),
@@ -41,24 +48,42 @@ class NeighborLoop {
   template <class Select, class Visit>
   void forEachPairAmong(int i, Select&& select, Visit&& visit) const
   {
-    forEachNearby(i, select, [&](int j, const double* rij, double r) { visit(j, rij, r, kernel_.gradientFactor(r)); });
+    if (stored()) {
+      pairs_->forEachPair(i, [&](const auto& p) {
+        if (select(p.j)) visit(p.j, static_cast<const double*>(p.rij), p.r, p.gradientFactor);
+      });
+      return;
+    }
+    const Kernel<Dim> kernel = kernel_;  // by value: its constants stay in registers over the row
+    forEachNearby(i, select,
+                  [&, kernel](int j, const double* rij, double r) { visit(j, rij, r, kernel.gradientFactor(r)); });
   }
 
   /// Like forEachPair, also passing W_ij.
   template <class Visit>
   void forEachPairWithValue(int i, Visit&& visit) const
   {
-    forEachPair(i, [&](int j, const double* rij, double r, double F) { visit(j, rij, r, F, kernel_.value(r)); });
+    const Kernel<Dim> kernel = kernel_;
+    forEachPair(i, [&, kernel](int j, const double* rij, double r, double F) { visit(j, rij, r, F, kernel.value(r)); });
   }
 
   /// visit(j, r_ij, r, W_ij) for the neighbours j with select(j), without the gradient.
   template <class Select, class Visit>
   void forEachValueAmong(int i, Select&& select, Visit&& visit) const
   {
-    forEachNearby(i, select, [&](int j, const double* rij, double r) { visit(j, rij, r, kernel_.value(r)); });
+    const Kernel<Dim> kernel = kernel_;
+    if (stored()) {
+      pairs_->forEachPair(i, [&, kernel](const auto& p) {
+        if (select(p.j)) visit(p.j, static_cast<const double*>(p.rij), p.r, kernel.value(p.r));
+      });
+      return;
+    }
+    forEachNearby(i, select, [&, kernel](int j, const double* rij, double r) { visit(j, rij, r, kernel.value(r)); });
   }
 
  private:
+  bool stored() const { return pairs_ && pairs_->current(); }
+
   struct EveryNeighbour {
     constexpr bool operator()(int) const { return true; }
   };
@@ -93,6 +118,7 @@ class NeighborLoop {
   }
 
   const NeighborList<Dim>& list_;
+  const PairGeometry<Dim>* pairs_;
   PeriodicBox<Dim> box_;
   bool periodic_;
   ConstFieldView x_;

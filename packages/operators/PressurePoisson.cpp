@@ -17,9 +17,12 @@ PressurePoisson<Dim>::PressurePoisson(const PressurePoissonSettings<Dim>& settin
 {
 }
 
+// Flattened: the fluid rows' pair visit is large and the list has two
+// storages to call it from, so without it GCC keeps the visit out of line, a
+// call per pair with its sums in memory (a third of the rows' time).
 template <int Dim>
-void PressurePoisson<Dim>::prepare(ParticleSet<Dim>& particles, const NeighborList<Dim>& list, double dt,
-                                   bool pressureSums)
+[[gnu::flatten]] void PressurePoisson<Dim>::prepare(ParticleSet<Dim>& particles, const NeighborList<Dim>& list,
+                                                    double dt, bool pressureSums, const PairGeometry<Dim>* pairs)
 {
   const ParticleSet<Dim>& p = particles;
   const ConstFieldView x = p.field(fields::position);
@@ -33,7 +36,7 @@ void PressurePoisson<Dim>::prepare(ParticleSet<Dim>& particles, const NeighborLi
   const ConstFieldView pressure = p.field(fields::pressure);
   const std::vector<double> volume = particleVolumes(p);
   const double* V = volume.data();
-  loop_ = std::make_unique<NeighborLoop<Dim>>(list, x, kernel_);
+  loop_ = std::make_unique<NeighborLoop<Dim>>(list, x, kernel_, pairs);
   pairWeight_ = LaplacianPairWeight<Dim>(p, settings_.correctedLaplacian);
   const bool correctedDivergence = settings_.correctedDivergence;
   const ConstFieldView divergenceTensor = correctedDivergence ? p.field(fields::gradientCorrection) : ConstFieldView{};

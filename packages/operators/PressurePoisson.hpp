@@ -58,7 +58,8 @@ class PressurePoisson {
   /// valid on ghosts too.
   /// With `pressureSums`, also sum_j A_ij and sum_j A_ij P_j of the fluid
   /// rows, from the pressure field as it is (ghosts too).
-  void prepare(ParticleSet<Dim>& particles, const NeighborList<Dim>& list, double dt, bool pressureSums = false);
+  void prepare(ParticleSet<Dim>& particles, const NeighborList<Dim>& list, double dt, bool pressureSums = false,
+               const PairGeometry<Dim>* pairs = nullptr);
 
   int numRows() const { return static_cast<int>(rows_.size()); }
   PressureRow row(int i) const { return rows_[i]; }

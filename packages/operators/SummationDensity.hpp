@@ -7,13 +7,16 @@
 #include "core/Kernel.hpp"
 #include "core/ParticleSet.hpp"
 #include "neighbors/NeighborList.hpp"
+#include "operators/PairGeometry.hpp"
 
 namespace nami {
 
 enum class DensityRows { All, Fluid };
 
+/// With a current `pairs` (PairGeometry.hpp) the sums read its distances
+/// instead of forming them: the same terms in the same order.
 template <int Dim>
 void computeSummationDensity(ParticleSet<Dim>& particles, const NeighborList<Dim>& list, const Kernel<Dim>& kernel,
-                             DensityRows rows = DensityRows::All);
+                             DensityRows rows = DensityRows::All, const PairGeometry<Dim>* pairs = nullptr);
 
 }  // namespace nami

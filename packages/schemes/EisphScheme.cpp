@@ -40,6 +40,7 @@ SchemeEntry eisphEntry()
   e.make3 = makeEisph<3>;
   e.traits.stableCflNumber = eisphStableCflNumber;
   e.traits.densityRelaxationLimit = eisphDensityRelaxationLimit;
+  e.traits.storesPairGeometry = true;
   return e;
 }
 

@@ -83,6 +83,7 @@ SchemeEntry isphEntry()
   e.traits.stableCflNumber = 0.1;
   e.traits.stableDensityRelaxation = 0.1;
   e.traits.bytesPerParticle = isphBytesPerParticle;
+  e.traits.storesPairGeometry = true;
   return e;
 }
 

@@ -79,6 +79,8 @@ ProjectionSettings<Dim> projectionSettings(const SchemeSetup<Dim>& setup)
   ps.kernelCorrection.smallestEigenvalue = correction.get<double>("Smallest Eigenvalue");
   ps.poisson.correctedDivergence = ps.kernelCorrection.divergence;
   ps.poisson.correctedLaplacian = ps.kernelCorrection.laplacian;
+  const Teuchos::ParameterList& neighbors = setup.input.sublist("Neighbors");
+  ps.pairGeometry = pairGeometryFromName(neighbors.get<std::string>("Pair Geometry"), Dim);
   return ps;
 }
 

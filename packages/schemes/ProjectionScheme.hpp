@@ -33,7 +33,7 @@ class ProjectionScheme : public Scheme<Dim> {
   void resume(const SchemeScalars&) override { step_.resume(); }
   StepReport advance(double dt) override { return step_.advance(dt); }
   double largestEddyViscosity() const override { return step_.largestEddyViscosity(); }
-  std::size_t bytes() const override { return step_.pressureBytes(); }
+  std::size_t bytes() const override { return step_.pressureBytes() + step_.pairGeometryBytes(); }
   /// density relaxation, sweeps, shifting coefficient, largest shift / dx, capped shifts.
   SummaryEntries summary() const override;
 

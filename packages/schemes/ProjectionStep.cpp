@@ -49,6 +49,7 @@ bool ProjectionStep<Dim>::refreshNeighbours()
     // Stale after the rebuild and made again in this step: freed first, so
     // that the migration's peak memory does not include them.
     poisson_.release();
+    pairs_.release();
     solver_->releaseForRebuild();
     domain_.rebuild();
     return true;
@@ -61,12 +62,18 @@ bool ProjectionStep<Dim>::refreshNeighbours()
 }
 
 template <int Dim>
+NeighborLoop<Dim> ProjectionStep<Dim>::pairLoop() const
+{
+  return NeighborLoop<Dim>(domain_.neighbors(), std::as_const(particles_).field(fields::position), kernel_, &pairs_);
+}
+
+template <int Dim>
 void ProjectionStep<Dim>::computeDensity()
 {
-  const NeighborLoop<Dim> loop(domain_.neighbors(), particles_.field(fields::position), kernel_);
+  const NeighborLoop<Dim> loop = pairLoop();
   {
     Teuchos::TimeMonitor t(timer("Nami: density"));
-    computeSummationDensity(particles_, domain_.neighbors(), kernel_, DensityRows::Fluid);
+    computeSummationDensity(particles_, domain_.neighbors(), kernel_, DensityRows::Fluid, &pairs_);
     const ConstFieldView kind = std::as_const(particles_).field(fields::kind);
     const FieldView rho = particles_.field(fields::density);
     for (int i = 0; i < particles_.numOwned(); ++i)
@@ -98,7 +105,7 @@ void ProjectionStep<Dim>::initialize()
   poisson_.prepare(particles_, domain_.neighbors(), anyStep);
   applyBoundaryPressure(particles_, domain_, poisson_);
   if (turbulent()) {  // nu_t of the initial flow, for the first step (Viscosity.hpp)
-    const NeighborLoop<Dim> loop(domain_.neighbors(), particles_.field(fields::position), kernel_);
+    const NeighborLoop<Dim> loop = pairLoop();
     largestEddyViscosity_ = computeSmagorinskyViscosity(particles_, loop, smagorinsky());
     domain_.updateGhosts({fields::eddyViscosity});
   }
@@ -120,7 +127,7 @@ void ProjectionStep<Dim>::predictVelocity(double dt)
   Teuchos::TimeMonitor t(timer("Nami: predictor (gravity, viscosity)"));
   // Viscosity first, from u^n on owned and ghost particles alike; then gravity (seed eqs. 4-5).
   if (settings_.kinematicViscosity > 0.0 || turbulent()) {
-    const NeighborLoop<Dim> loop(domain_.neighbors(), particles_.field(fields::position), kernel_);
+    const NeighborLoop<Dim> loop = pairLoop();
     if (turbulent())
       largestEddyViscosity_ =
           addTurbulentViscousVelocityChange(particles_, loop, settings_.kinematicViscosity, eta2_, dt, smagorinsky(),
@@ -146,6 +153,7 @@ void ProjectionStep<Dim>::movePositions(double dt)
   for (int i = 0; i < particles_.numOwned(); ++i)
     if (kind(i) == fluidKind)
       for (int a = 0; a < Dim; ++a) x(i, a) += dt * u(i, a);  // seed eq. (8)
+  pairs_.invalidate();
 }
 
 template <int Dim>
@@ -173,11 +181,15 @@ StepReport ProjectionStep<Dim>::advance(double dt)
 {
   StepReport report;
   report.rebuilt = refreshNeighbours();
+  if (settings_.pairGeometry == PairGeometryStorage::Stored) {
+    Teuchos::TimeMonitor t(timer("Nami: pair geometry"));
+    pairs_.compute(domain_.neighbors(), std::as_const(particles_).field(fields::position), kernel_);
+  }
   computeDensity();
   predictVelocity(dt);
   {
     Teuchos::TimeMonitor t(timer("Nami: pressure Poisson rows"));
-    poisson_.prepare(particles_, domain_.neighbors(), dt, solver_->usesPressureSums());
+    poisson_.prepare(particles_, domain_.neighbors(), dt, solver_->usesPressureSums(), &pairs_);
   }
   {
     Teuchos::TimeMonitor t(timer("Nami: pressure solve"));
@@ -190,7 +202,7 @@ StepReport ProjectionStep<Dim>::advance(double dt)
   }
   {
     Teuchos::TimeMonitor t(timer("Nami: corrector and positions"));
-    const NeighborLoop<Dim> loop(domain_.neighbors(), particles_.field(fields::position), kernel_);
+    const NeighborLoop<Dim> loop = pairLoop();
     applyPressureCorrection(particles_, loop, dt, settings_.gradientScale, settings_.kernelCorrection.gradient);
     wallContacts_ += applyWallContact(particles_, loop, settings_.wallContact);
     movePositions(dt);

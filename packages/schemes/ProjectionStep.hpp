@@ -2,7 +2,7 @@
 // One time step of the projection method, seed eqs. (4)-(8), shared by ISPH
 // and EISPH; the PressureSolver is the only difference between them.
 //
-//   refreshNeighbours();  computeDensity();  predictVelocity();
+//   refreshNeighbours();  [the pair geometry, when stored]  computeDensity();  predictVelocity();
 //   solvePressure();      correctVelocity(); wall contact; movePositions();
 //   shiftParticles();     (only with a shifting coefficient)
 #include <memory>
@@ -12,6 +12,8 @@
 #include "neighbors/ParticleDomain.hpp"
 #include "operators/EddyViscosity.hpp"
 #include "operators/KernelCorrection.hpp"
+#include "operators/NeighborLoop.hpp"
+#include "operators/PairGeometry.hpp"
 #include "operators/ParticleShifting.hpp"
 #include "operators/PressurePoisson.hpp"
 #include "operators/WallContact.hpp"
@@ -35,6 +37,9 @@ struct ProjectionSettings {
   /// Kernel-gradient correction of the gradient, divergence and Laplacian
   /// (KernelCorrection.hpp); the PPE's own flags in `poisson` follow it.
   KernelCorrectionSettings kernelCorrection;
+  /// Stored: the step's pair geometry formed once after the ghost refresh and
+  /// read by every pair pass until the positions move (operators/PairGeometry.hpp).
+  PairGeometryStorage pairGeometry = PairGeometryStorage::Recomputed;
 };
 
 template <int Dim>
@@ -66,6 +71,8 @@ class ProjectionStep {
   /// the PPE rows (PressurePoisson) and the solver's own.
   std::size_t pressureBytes() const { return poisson_.bytes() + solver_->bytes(); }
   const ProjectionSettings<Dim>& settings() const { return settings_; }
+  /// Bytes of the stored pair geometry on this rank (0 when recomputed).
+  std::size_t pairGeometryBytes() const { return pairs_.bytes(); }
   /// The largest eddy viscosity formed in the last step on this rank, the one
   /// the next step uses (0 without a turbulence model).
   double largestEddyViscosity() const { return largestEddyViscosity_; }
@@ -81,6 +88,8 @@ class ProjectionStep {
   bool turbulent() const { return settings_.smagorinskyConstant > 0.0; }
   SmagorinskyModel smagorinsky() const;
   bool refreshNeighbours();
+  /// The pair loop of this step's passes: over the stored geometry while it is current.
+  NeighborLoop<Dim> pairLoop() const;
   void predictVelocity(double dt);
   void movePositions(double dt);
   bool shiftParticles(double dt);
@@ -90,6 +99,7 @@ class ProjectionStep {
   const Kernel<Dim>& kernel_;
   ProjectionSettings<Dim> settings_;
   PressurePoisson<Dim> poisson_;
+  PairGeometry<Dim> pairs_;
   std::unique_ptr<PressureSolver<Dim>> solver_;
   int seenRebuilds_ = -1;
   double largestEddyViscosity_ = 0.0;

@@ -81,7 +81,7 @@ class Scheme {
   /// without a turbulence model): Simulation's viscous dt rule adds it to nu.
   virtual double largestEddyViscosity() const { return 0.0; }
   /// Bytes the scheme holds on this rank beyond the particle fields and the
-  /// neighbour list (rows, matrix, solver vectors).
+  /// neighbour list (rows, matrix, solver vectors, stored pair geometry).
   virtual std::size_t bytes() const = 0;
   /// Collective: the scheme's own figures for summary.json.
   virtual SummaryEntries summary() const { return {}; }

@@ -33,6 +33,9 @@ struct SchemeTraits {
   /// fields and the neighbour list, from its Scheme sublist and the number of
   /// lattice neighbours within the support. Empty: a few vectors' worth.
   std::function<double(const Teuchos::ParameterList& schemeList, double latticeNeighbours)> bytesPerParticle;
+  /// It steps with ProjectionStep, which holds the pair geometry when
+  /// Neighbors/Pair Geometry stores it: the memory estimate counts that too.
+  bool storesPairGeometry = false;
 };
 
 template <int Dim>

@@ -15,6 +15,7 @@
 #include "core/RawMpi.hpp"
 #include "input/InputValidation.hpp"
 #include "neighbors/DomainParameters.hpp"
+#include "operators/PairGeometry.hpp"
 #include "schemes/SchemeParameters.hpp"
 #include "schemes/SchemeRegistry.hpp"
 
@@ -42,6 +43,9 @@ constexpr double gib = 1024.0 * 1024.0 * 1024.0;
 // measured 349 bytes at 4.9e7 particles and 363-370 at 3.0e7 (model 376),
 // 392-403 at 1e6 (the rebuild's and passes' transients weigh more on a small
 // run; doc/performance.md).
+// A projection scheme that stores its pair geometry (Neighbors/Pair
+// Geometry; 2D's default) adds one operators/PairGeometry.hpp pair (40 bytes
+// in 2D, 48 in 3D) for each of the s candidates, the room it keeps.
 // ISPH adds its matrix, n entries a row with value and
 // column (12 bytes each, schemes/PressureMatrix.hpp), and k vectors: the
 // GMRES basis of k = Num Blocks, or about 5 for CG and the other short
@@ -114,6 +118,9 @@ MemoryEstimate estimateMemory(const Teuchos::Comm<int>& comm, const Teuchos::Par
   if (schemeName(schemeList) != "None") {
     const SchemeTraits& traits = schemeRegistry().find(schemeName(schemeList)).traits;
     if (traits.bytesPerParticle) e.bytesPerParticle += traits.bytesPerParticle(schemeList, n);
+    if (traits.storesPairGeometry &&
+        pairGeometryFromName(neighbors.get<std::string>("Pair Geometry"), Dim) == PairGeometryStorage::Stored)
+      e.bytesPerParticle += static_cast<double>(sizeof(typename PairGeometry<Dim>::Pair)) * searched + 8.0;
   }
   const double startup = static_cast<double>(peakResidentBytes());
   Teuchos::reduceAll(comm, Teuchos::REDUCE_MAX, startup, Teuchos::outArg(e.startupBytes));

@@ -753,8 +753,9 @@ void Simulation<Dim>::reportSummary(const RunSummary& summary, std::ostream* log
           << get("peak bytes per particle above start-up") << " above the start-up footprint (libraries, MPI), "
           << get("set-up peak bytes per particle above start-up")
           << " by the end of the set-up; held: fields and neighbour list " << get("held bytes per particle")
-          << " (the list " << get("neighbour list bytes per particle") << "), pressure solver "
-          << get("solver bytes per particle") << " bytes/particle\n";
+          << " (the list " << get("neighbour list bytes per particle")
+          << "), scheme (pressure rows, solver, stored pair geometry) " << get("solver bytes per particle")
+          << " bytes/particle\n";
       if (comm.getSize() > 1)
         out << "  decomposition: " << input_.sublist("Partition").get<std::string>("Method") << ", "
             << domain_->counters().repartitions << " partition(s); at the end, work max/mean " << get("work imbalance")

@@ -7,3 +7,4 @@ nami_add_unit_test(operators_sponge SOURCES SpongeLayerTest.cpp DEPENDS Nami::op
 nami_add_unit_test(operators_wall_contact SOURCES WallContactTest.cpp DEPENDS Nami::simulation RANKS 1 2 3)
 nami_add_unit_test(operators_free_surface SOURCES FreeSurfaceTest.cpp DEPENDS Nami::simulation RANKS 1 2 3)
 nami_add_unit_test(operators_kernel_correction SOURCES KernelCorrectionTest.cpp DEPENDS Nami::simulation RANKS 1 2 3)
+nami_add_unit_test(operators_pair_geometry SOURCES PairGeometryTest.cpp DEPENDS Nami::simulation RANKS 1 2 3)

@@ -104,6 +104,19 @@ add_test(NAME acceptance_neighbor_storage_3d
           ${runs}/neighbor_storage 300 ${MPIEXEC_EXECUTABLE} ${NAMI_MPIEXEC_FLAGS})
 set_tests_properties(acceptance_neighbor_storage_3d PROPERTIES PROCESSORS 3 LABELS acceptance TIMEOUT 900)
 
+# The pair geometry stored once a step (2D's default) and recomputed by every
+# pass give the same bits: the 2D Lobovsky deck through the impact (1500
+# steps) for both schemes, and the SPHERIC deck (3D, where Recomputed is the
+# default) for EISPH over 150 steps.
+add_test(NAME acceptance_pair_geometry_2d
+  COMMAND ${here}/pair_geometry_agreement.sh $<TARGET_FILE:nami> ${inputs}/dam_break_2d.xml
+          ${runs}/pair_geometry_2d 1500 "EISPH ISPH" ${MPIEXEC_EXECUTABLE} ${NAMI_MPIEXEC_FLAGS})
+set_tests_properties(acceptance_pair_geometry_2d PROPERTIES PROCESSORS 3 LABELS acceptance TIMEOUT 900)
+add_test(NAME acceptance_pair_geometry_3d
+  COMMAND ${here}/pair_geometry_agreement.sh $<TARGET_FILE:nami> ${inputs}/dam_break_3d.xml
+          ${runs}/pair_geometry_3d 150 EISPH ${MPIEXEC_EXECUTABLE} ${NAMI_MPIEXEC_FLAGS})
+set_tests_properties(acceptance_pair_geometry_3d PROPERTIES PROCESSORS 3 LABELS acceptance TIMEOUT 900)
+
 # The scale deck runs as shipped, at a spacing for a test (its 5e7-particle
 # default is a benchmark, doc/performance.md).
 add_test(NAME acceptance_scale_deck_coarse
