@@ -39,8 +39,8 @@ void declareDomainParameters(Teuchos::ParameterList& valid, int dim)
           "cannot have one (its walls close every axis)");
   auto& neighbors = addSublist(valid, "Neighbors", "Neighbour search");
   addNumber(neighbors, "Skin", 0.1, 0.0, 2.0,
-            "Extra search distance, as a fraction of the kernel support: lists are rebuilt only when the two "
-            "largest particle displacements since the last rebuild add up to more than it (0 rebuilds every step)");
+            "Extra search distance, as a fraction of the kernel support: lists are rebuilt only when a particle "
+            "moved more than half of it (0 rebuilds every step)");
   addEnum(neighbors, "Storage", "Automatic", {"Automatic", "Compact", "Indices"},
           "How the neighbour lists are held between rebuilds; every choice gives the same results to the bit. "
           "Compact: one bit per candidate of the cell stencil, about 90 bytes per particle in 3D; Indices: 4 bytes "

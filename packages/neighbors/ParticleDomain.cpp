@@ -2,15 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
-
-#include <mpi.h>
 
 #include <Teuchos_CommHelpers.hpp>
 #include <Teuchos_TimeMonitor.hpp>
 
 #include "core/FreedMemory.hpp"
-#include "core/RawMpi.hpp"
 #include "neighbors/RedistributionPlanner.hpp"
 
 namespace nami {
@@ -128,69 +124,31 @@ void ParticleDomain<Dim>::rebuild(std::vector<GlobalId> discard)
   ++counters_.rebuilds;
 }
 
-namespace {
-// The two largest of the squared displacements in and inout, into inout:
-// commutative and associative, so MPI_Allreduce gives every rank the
-// largest two over all ranks, the same at any rank count.
-void largestTwo(void* in, void* inout, int* count, MPI_Datatype*)
-{
-  const double* a = static_cast<const double*>(in);
-  double* b = static_cast<double*>(inout);
-  for (int k = 0; k < *count; ++k, a += 2, b += 2) {
-    const double first = std::max(a[0], b[0]);
-    const double second = std::max(std::min(a[0], b[0]), std::max(a[1], b[1]));
-    b[0] = first;
-    b[1] = second;
-  }
-}
-
-struct LargestTwoReduction {
-  MPI_Datatype pair;
-  MPI_Op op;
-  LargestTwoReduction()
-  {
-    MPI_Type_contiguous(2, MPI_DOUBLE, &pair);
-    MPI_Type_commit(&pair);
-    MPI_Op_create(&largestTwo, 1, &op);
-  }
-};
-}  // namespace
-
 template <int Dim>
 bool ParticleDomain<Dim>::needsRebuild() const
 {
   if (settings_.skin <= 0.0 || positionsAtRebuild_.size() != static_cast<std::size_t>(particles_.numOwned()) * Dim)
     return true;
   const ConstFieldView x = particles_.field(fields::position);
-  // A pair's distance changed by at most the sum of its two particles'
-  // displacements, so the list (radius support + skin) still holds every
-  // pair inside the support while the two largest displacements add up to
-  // no more than the skin.
-  constexpr double forced = std::numeric_limits<double>::infinity();
-  double largest[2] = {0.0, 0.0};  // squared
+  const double limit2 = 0.25 * settings_.skin * settings_.skin;
+  int moved = 0;
   if (settings_.outflow) {
     const ConstFieldView kind = particles_.field(fields::kind);
     const OutflowPlane& plane = *settings_.outflow;
-    for (int i = 0; i < particles_.numOwned(); ++i)
-      if (kind(i) == static_cast<double>(ParticleKind::Fluid) && plane.beyond(x(i, plane.axis))) largest[0] = forced;
+    for (int i = 0; i < particles_.numOwned() && !moved; ++i)
+      moved = kind(i) == static_cast<double>(ParticleKind::Fluid) && plane.beyond(x(i, plane.axis));
   }
-  for (int i = 0; i < particles_.numOwned() && largest[0] != forced; ++i) {
+  for (int i = 0; i < particles_.numOwned() && !moved; ++i) {
     double d2 = 0.0;
     for (int a = 0; a < Dim; ++a) {
       const double d = x(i, a) - positionsAtRebuild_[i * Dim + a];
       d2 += d * d;
     }
-    if (!(d2 == d2)) {  // NaN positions force a rebuild, which removes them
-      largest[0] = forced;
-    } else if (d2 > largest[1]) {
-      largest[1] = std::min(d2, largest[0]);
-      largest[0] = std::max(d2, largest[0]);
-    }
+    moved = !(d2 <= limit2);  // NaN positions force a rebuild, which removes them
   }
-  static const LargestTwoReduction reduction;
-  double all[2] = {0.0, 0.0};
-  MPI_Allreduce(largest, all, 1, reduction.pair, reduction.op, rawMpiComm(*particles_.comm()));
-  return !(std::sqrt(all[0]) + std::sqrt(all[1]) <= settings_.skin);
+  int any = 0;
+  Teuchos::reduceAll(*particles_.comm(), Teuchos::REDUCE_MAX, moved, Teuchos::outArg(any));
+  return any != 0;
 }
 
 template <int Dim>

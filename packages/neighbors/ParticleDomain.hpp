@@ -5,14 +5,13 @@
 //   domain.rebuild();           // after positions moved past the skin
 //   domain.updateGhosts({...}); // between rebuilds, reusing the halo Import
 //
-// Lists are built with radius support + skin and reused until the two
-// largest displacements since the last rebuild add up to more than the skin
-// (no pair can have closed by more), so a rebuild is not needed every step.
+// Lists are built with radius support + skin and reused until some particle
+// moved more than skin/2, so a rebuild is not needed every step.
 //
 // On a periodic axis a particle that crossed a face is wrapped back into the
 // box at the next rebuild instead of being removed; in between it may stand
-// up to a skin outside, which the nearest-image displacement of the pair
-// loops does not notice (a periodic axis is at least 3 search radii long).
+// up to skin/2 outside, which the nearest-image displacement of the pair
+// loops does not notice.
 #include <optional>
 #include <string>
 #include <vector>
@@ -68,10 +67,8 @@ class ParticleDomain {
   {
     pending_.insert(pending_.end(), ids.begin(), ids.end());
   }
-  /// Collective: true when the two largest displacements of all particles
-  /// since the last rebuild add up to more than the skin (so some pair may
-  /// have closed by more than the skin: the list might miss it), or a fluid
-  /// particle stands beyond the outflow plane.
+  /// Collective: true when some particle moved more than skin/2 since the
+  /// last rebuild, or a fluid particle stands beyond the outflow plane.
   bool needsRebuild() const;
   void updateGhosts(const std::vector<std::string>& names) { particles_.updateGhosts(names); }
 
