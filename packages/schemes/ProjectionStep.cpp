@@ -47,9 +47,12 @@ bool ProjectionStep<Dim>::refreshNeighbours()
   Teuchos::TimeMonitor t(timer("Nami: neighbours (rebuild or ghost refresh)"));
   if (domain_.needsRebuild()) {
     // Stale after the rebuild and made again in this step: freed first, so
-    // that the migration's peak memory does not include them.
+    // that the migration's peak memory does not include them. The pair
+    // geometry keeps its storage for the next compute(): where it is stored
+    // it outweighs what the migration adds, and the storage made again at
+    // every rebuild would be faulted in again each time.
     poisson_.release();
-    pairs_.release();
+    pairs_.invalidate();
     solver_->releaseForRebuild();
     domain_.rebuild();
     return true;
