@@ -22,8 +22,9 @@ long long fixedPoint(double x)
 }  // namespace
 
 template <int Dim>
-BuildingForces<Dim>::BuildingForces(int buildings, double gradientScale, double nu, double eta2, double forceUnit)
-    : buildings_(buildings), scale_(gradientScale), nu_(nu), eta2_(eta2), unit_(forceUnit)
+BuildingForces<Dim>::BuildingForces(int buildings, double gradientScale, double nu, double eta2, double forceUnit,
+                                    const BuildingTags<Dim>& tags)
+    : buildings_(buildings), scale_(gradientScale), nu_(nu), eta2_(eta2), unit_(forceUnit), tags_(tags)
 {
 }
 
@@ -34,12 +35,12 @@ std::vector<BuildingForce<Dim>> BuildingForces<Dim>::measure(const ParticleSet<D
   const MPI_Comm comm = rawMpiComm(*particles.comm());
   const std::size_t nb = static_cast<std::size_t>(buildings_);
   const ConstFieldView x = particles.field(fields::position), kind = particles.field(fields::kind);
-  const ConstFieldView tag = particles.field(fields::building);
+  const typename BuildingTags<Dim>::View tag = tags_.on(particles);
   if (centres_.empty()) {  // the base centres, once: buildings stand still
     std::vector<long long> sums(nb * Dim, 0);
     std::vector<double> lowest(nb, HUGE_VAL), allLowest(nb);
     for (int i = 0; i < particles.numOwned(); ++i) {
-      const int b = static_cast<int>(tag(i)) - 1;
+      const int b = tag(i) - 1;
       if (b < 0) continue;
       sums[static_cast<std::size_t>(b) * Dim] += 1;
       for (int a = 0; a + 1 < Dim; ++a) sums[static_cast<std::size_t>(b) * Dim + 1 + a] += fixedPoint(x(i, a));
@@ -67,7 +68,7 @@ std::vector<BuildingForce<Dim>> BuildingForces<Dim>::measure(const ParticleSet<D
     if (kind(i) != fluid) continue;
     const double qi = p(i) / (rho(i) * rho(i));
     loop.forEachPairAmong(
-        i, [&](int j) { return tag(j) > 0.0; },
+        i, [&](int j) { return tag(j) > 0; },
         [&](int j, const double* rij, double r, double F) {
           const std::size_t b = static_cast<std::size_t>(tag(j)) - 1;
           const double cp = m(i) * scale_ * m(j) * (qi + p(j) / (rho(j) * rho(j))) * F;

@@ -1,6 +1,6 @@
 #pragma once
 // Forces on buildings: what the fluid exerts on the wall and dummy particles
-// of each building (scene/TerrainBuildings.hpp; fields::building), as the
+// of each building (scene/TerrainBuildings.hpp; BuildingTags below), as the
 // reaction to the forces those particles exert on the fluid in the scheme's
 // own pair terms (Newton's third law, pair by pair):
 //
@@ -35,13 +35,71 @@ struct BuildingForce {
   std::array<double, 3> moment{};  ///< of the total force; in 2D only its z component (out of the plane)
 };
 
+/// Which building a local particle belongs to: 1 + its index, 0 for none.
+/// Terrain scenes tag their buildings' wall and dummy particles in
+/// fields::building. A Tank's obstacle is building 1 without a field: its
+/// particles are the wall and dummy ones inside its box, grown by a margin,
+/// and they stand still; a field would cost 8 bytes on every particle of
+/// the run for them.
+template <int Dim>
+class BuildingTags {
+ public:
+  /// The tags of fields::building.
+  static BuildingTags field() { return BuildingTags(); }
+  /// Building 1: the wall and dummy particles strictly inside [lower - margin, upper + margin].
+  static BuildingTags box(const Point<Dim>& lower, const Point<Dim>& upper, double margin)
+  {
+    BuildingTags t;
+    t.isBox_ = true;
+    for (int a = 0; a < Dim; ++a) {
+      t.lower_[a] = lower[a] - margin;
+      t.upper_[a] = upper[a] + margin;
+    }
+    return t;
+  }
+
+  /// tag(j) for the local particles of one set of positions.
+  class View {
+   public:
+    int operator()(int j) const
+    {
+      if (!tags_->isBox_) return static_cast<int>(field_(j));
+      bool inside = kind_(j) != static_cast<double>(ParticleKind::Fluid);
+      for (int a = 0; a < Dim && inside; ++a) inside = x_(j, a) > tags_->lower_[a] && x_(j, a) < tags_->upper_[a];
+      return inside ? 1 : 0;
+    }
+
+   private:
+    friend class BuildingTags;
+    const BuildingTags* tags_ = nullptr;
+    ConstFieldView field_, x_, kind_;
+  };
+  View on(const ParticleSet<Dim>& particles) const
+  {
+    View v;
+    v.tags_ = this;
+    if (isBox_) {
+      v.x_ = particles.field(fields::position);
+      v.kind_ = particles.field(fields::kind);
+    } else {
+      v.field_ = particles.field(fields::building);
+    }
+    return v;
+  }
+
+ private:
+  bool isBox_ = false;
+  Point<Dim> lower_{}, upper_{};
+};
+
 template <int Dim>
 class BuildingForces {
  public:
   /// `buildings`: the number of building indices (tags 1 .. buildings);
   /// `forceUnit`: rho0 |g| dx^Dim; eta2: the viscosity's eta^2; nu: the
   /// laminar kinematic viscosity.
-  BuildingForces(int buildings, double gradientScale, double nu, double eta2, double forceUnit);
+  BuildingForces(int buildings, double gradientScale, double nu, double eta2, double forceUnit,
+                 const BuildingTags<Dim>& tags = BuildingTags<Dim>::field());
 
   /// Collective; the same on every rank. The base centres are found at the first call.
   std::vector<BuildingForce<Dim>> measure(const ParticleSet<Dim>& particles, const NeighborList<Dim>& list,
@@ -52,6 +110,7 @@ class BuildingForces {
  private:
   int buildings_;
   double scale_, nu_, eta2_, unit_;
+  BuildingTags<Dim> tags_;
   std::vector<Point<Dim>> centres_;
 };
 

@@ -81,22 +81,6 @@ std::unique_ptr<ParticleSet<Dim>> buildScene(const Teuchos::RCP<const Teuchos::C
     setDropInitialState<Dim>(*particles, layout.drop, rho0, sceneList.get<std::string>("Initial Pressure") == "Exact",
                              0, layout.latticeEnd);
   setExtraParticleState<Dim>(*particles, layout.extras, layout.latticeEnd);
-  if (layout.obstacle) {
-    // The obstacle is a building (fields::building = 1 on its wall and dummy
-    // particles), so that the force probe measures it; the tank's floor
-    // under it lies outside its region by dx/2.
-    particles->addField(fields::building);
-    const ConstFieldView x = std::as_const(*particles).field(fields::position);
-    const ConstFieldView kind = std::as_const(*particles).field(fields::kind);
-    const FieldView building = particles->field(fields::building);
-    const double margin = 0.25 * dx;
-    for (int i = 0; i < particles->numOwned(); ++i) {
-      bool inside = kind(i) != static_cast<double>(ParticleKind::Fluid);
-      for (int a = 0; a < Dim && inside; ++a)
-        inside = x(i, a) > layout.obstacle->lower[a] - margin && x(i, a) < layout.obstacle->upper[a] + margin;
-      building(i) = inside ? 1.0 : 0.0;
-    }
-  }
   return particles;
 }
 

@@ -22,8 +22,14 @@ double referenceDensity(const Teuchos::ParameterList& sceneList);
 /// rho0 dx^Dim / latticeSum, so that the summation density at rest is rho0.
 /// IDs: the lattice first (perturbed if asked), then the Extra Fluid
 /// Particles. Sets velocity (Drop, extra particles) and pressure (Initial
-/// Pressure = Exact) where the scene defines them. A Tank's obstacle is
-/// building 1 (fields::building), as a terrain's buildings are numbered.
+/// Pressure = Exact) where the scene defines them.
+/// A Tank's obstacle is building 1 of the force probe, as a terrain's
+/// buildings are numbered: its wall and dummy particles, those strictly
+/// inside the box its particles fill (SceneLayout::obstacle) grown by this
+/// many spacings; the tank's floor under it lies outside by half a spacing.
+/// No field tags them (probes/BuildingForces.hpp, BuildingTags).
+inline constexpr double obstacleTagMargin = 0.25;
+
 template <int Dim>
 std::unique_ptr<ParticleSet<Dim>> buildScene(const Teuchos::RCP<const Teuchos::Comm<int>>& comm,
                                              const Teuchos::ParameterList& sceneList, const Kernel<Dim>& kernel);

@@ -155,8 +155,17 @@ ProbeRecorder<Dim>::ProbeRecorder(const Teuchos::ParameterList& probesList, doub
 {
   if (!buildings.buildings.empty() && probesList.sublist("Building Forces").get<bool>("Enabled")) {
     buildingSetup_ = buildings;
+    BuildingTags<Dim> tags = BuildingTags<Dim>::field();
+    if (!buildings.boxLower.empty()) {
+      Point<Dim> lower, upper;
+      for (int a = 0; a < Dim; ++a) {
+        lower[a] = buildings.boxLower[a];
+        upper[a] = buildings.boxUpper[a];
+      }
+      tags = BuildingTags<Dim>::box(lower, upper, buildings.boxMargin);
+    }
     forces_ = std::make_unique<BuildingForces<Dim>>(static_cast<int>(buildings.indices), buildings.gradientScale,
-                                                    buildings.nu, buildings.eta2, buildings.forceUnit);
+                                                    buildings.nu, buildings.eta2, buildings.forceUnit, tags);
     peakForce_.assign(buildings.buildings.size(), 0.0);
     peakTime_.assign(buildings.buildings.size(), 0.0);
   }

@@ -54,6 +54,10 @@ std::unique_ptr<RunUp<Dim>> runUpFromParameters(const Teuchos::ParameterList& pr
 struct BuildingForceSetup {
   std::vector<std::pair<long long, std::string>> buildings;  ///< by index; none: no forces
   long long indices = 0;                                     ///< building indices in the file (features)
+  /// A Tank's obstacle (building 1) by its box, grown by `boxMargin`
+  /// (BuildingTags::box); empty: fields::building tags the buildings.
+  std::vector<double> boxLower, boxUpper;
+  double boxMargin = 0.0;
   double gradientScale = 1.0, nu = 0.0, eta2 = 0.0, forceUnit = 1.0;
 };
 

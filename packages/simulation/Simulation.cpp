@@ -195,8 +195,11 @@ Simulation<Dim>::Simulation(const Teuchos::RCP<const Teuchos::Comm<int>>& comm, 
       buildingForces.buildings = checked.scene.terrain->buildingIds();
       buildingForces.indices = checked.scene.terrain->buildingIndices();
     } else if (checked.scene.obstacle) {
-      buildingForces.buildings = {{0, "obstacle"}};  // (index in the field minus 1, name)
+      buildingForces.buildings = {{0, "obstacle"}};  // (building index, name)
       buildingForces.indices = 1;
+      buildingForces.boxLower.assign(checked.scene.obstacle->lower.begin(), checked.scene.obstacle->lower.end());
+      buildingForces.boxUpper.assign(checked.scene.obstacle->upper.begin(), checked.scene.obstacle->upper.end());
+      buildingForces.boxMargin = obstacleTagMargin * particleSpacing(sceneList);
     }
     if (!buildingForces.buildings.empty()) {
       const double dx = particleSpacing(sceneList);

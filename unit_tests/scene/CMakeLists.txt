@@ -5,4 +5,4 @@ nami_add_unit_test(scene_layout SOURCES SceneLayoutTest.cpp DEPENDS Nami::scene 
 nami_add_unit_test(scene_in_simulation SOURCES SceneInSimulationTest.cpp DEPENDS Nami::simulation RANKS 1 2)
 nami_add_unit_test(scene_solitary_wave SOURCES SolitaryWaveTest.cpp DEPENDS Nami::simulation RANKS 1 2 3)
 nami_add_unit_test(scene_terrain SOURCES TerrainSceneTest.cpp DEPENDS Nami::scene RANKS 1 2 3)
-nami_add_unit_test(scene_tank_lattice SOURCES TankLatticeTest.cpp DEPENDS Nami::scene RANKS 1 2 3)
+nami_add_unit_test(scene_tank_lattice SOURCES TankLatticeTest.cpp DEPENDS Nami::scene Nami::probes RANKS 1 2 3)

@@ -7,8 +7,8 @@
 // dummy particle: the walls are closed at every edge and corner. (Boxes
 // rounded each on its own lattice left a seam at the corners, through which
 // fluid leaked.) The obstacle's particles, and only they, are building 1
-// (fields::building), which the force probe measures. Built at 1, 2 and 3
-// ranks.
+// (BuildingTags::box of its box), which the force probe measures; no field
+// on every particle holds it. Built at 1, 2 and 3 ranks.
 #include <array>
 #include <cmath>
 #include <functional>
@@ -21,6 +21,9 @@
 #include <Teuchos_UnitTestHarness.hpp>
 
 #include "SceneTestSupport.hpp"
+#include "probes/BuildingForces.hpp"
+#include "scene/SceneLayout.hpp"
+#include "scene/SceneParameters.hpp"
 
 namespace {
 using namespace nami;
@@ -97,11 +100,18 @@ void checkTankIsOneLattice(Teuchos::FancyOStream& out, bool& success)
   // The obstacle on the lattice: sites 1-2 along x (0.06 and 0.17 go to the
   // planes 0.05 and 0.15), 2-4 along y, 0-2 up: 18 particles in 3D, 6 in 2D.
   const int from[3] = {1, 2, 0}, to[3] = {2, 4, 2};
-  TEST_ASSERT(particles->hasField(fields::building));
-  if (!particles->hasField(fields::building)) return;
+  // Tagged by the obstacle's box, as the force probe tags them: no field on every particle.
+  TEST_ASSERT(!particles->hasField(fields::building));
+  const Teuchos::ParameterList complete = testing::validatedScene(scene, Dim);
+  const Kernel<Dim> kernel(KernelType::WendlandC2, 1.5 * dx);
+  const SceneLayout<Dim> layout = sceneLayout<Dim>(*particles->comm(), complete, kernel);
+  TEST_ASSERT(layout.obstacle.has_value());
+  if (!layout.obstacle) return;
+  const BuildingTags<Dim> tags =
+      BuildingTags<Dim>::box(layout.obstacle->lower, layout.obstacle->upper, obstacleTagMargin * dx);
+  const auto tag = tags.on(*particles);
   const ConstFieldView x = std::as_const(*particles).field(fields::position);
   const ConstFieldView kind = std::as_const(*particles).field(fields::kind);
-  const ConstFieldView tag = std::as_const(*particles).field(fields::building);
   long long counts[2] = {0, 0}, totals[2] = {0, 0};  // tagged, tagged wrongly or missed
   for (int i = 0; i < particles->numOwned(); ++i) {
     bool inObstacle = kind(i) != static_cast<double>(ParticleKind::Fluid);
@@ -109,8 +119,8 @@ void checkTankIsOneLattice(Teuchos::FancyOStream& out, bool& success)
       const int site = static_cast<int>(std::lround(x(i, a) / dx - 0.5)), axis = a == up ? 2 : a;
       inObstacle = inObstacle && site >= from[axis] && site <= to[axis];
     }
-    counts[0] += tag(i) == 1.0;
-    counts[1] += (tag(i) == 1.0) != inObstacle || (tag(i) != 0.0 && tag(i) != 1.0);
+    counts[0] += tag(i) == 1;
+    counts[1] += (tag(i) == 1) != inObstacle || (tag(i) != 0 && tag(i) != 1);
   }
   Teuchos::reduceAll(*particles->comm(), Teuchos::REDUCE_SUM, 2, counts, totals);
   out << "obstacle particles tagged as building 1: " << totals[0] << ", wrongly tagged or missed " << totals[1] << "\n";
