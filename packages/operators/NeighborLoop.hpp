@@ -9,8 +9,11 @@
 //
 // Given a current PairGeometry (operators/PairGeometry.hpp) the loop reads
 // the stored r_ij, r and F of the row's pairs instead of forming them from
-// the list: the same values, in the same order.
+// the list: the same values, in the same order. A wall or dummy row there
+// holds its fluid neighbours only: it serves a FluidNeighbours selection,
+// and any other is formed from the list.
 #include <cmath>
+#include <type_traits>
 
 #include "core/FieldView.hpp"
 #include "core/Kernel.hpp"
@@ -48,7 +51,7 @@ class NeighborLoop {
   template <class Select, class Visit>
   void forEachPairAmong(int i, Select&& select, Visit&& visit) const
   {
-    if (stored()) {
+    if (storedRow<Select>(i)) {
       pairs_->forEachPair(i, [&](const auto& p) {
         if (select(p.j)) visit(p.j, static_cast<const double*>(p.rij), p.r, p.gradientFactor);
       });
@@ -72,7 +75,7 @@ class NeighborLoop {
   void forEachValueAmong(int i, Select&& select, Visit&& visit) const
   {
     const Kernel<Dim> kernel = kernel_;
-    if (stored()) {
+    if (storedRow<Select>(i)) {
       pairs_->forEachPair(i, [&, kernel](const auto& p) {
         if (select(p.j)) visit(p.j, static_cast<const double*>(p.rij), p.r, kernel.value(p.r));
       });
@@ -83,6 +86,13 @@ class NeighborLoop {
 
  private:
   bool stored() const { return pairs_ && pairs_->current(); }
+  /// Whether the stored geometry serves row i for this selection: a wall or
+  /// dummy row there holds its fluid neighbours only.
+  template <class Select>
+  bool storedRow(int i) const
+  {
+    return stored() && (std::is_same_v<std::decay_t<Select>, FluidNeighbours> || pairs_->holdsEveryNeighbour(i));
+  }
 
   struct EveryNeighbour {
     constexpr bool operator()(int) const { return true; }

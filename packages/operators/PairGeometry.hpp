@@ -21,6 +21,7 @@
 
 #include "core/FieldView.hpp"
 #include "core/Kernel.hpp"
+#include "core/ParticleSet.hpp"
 
 namespace nami {
 
@@ -36,6 +37,13 @@ inline PairGeometryStorage pairGeometryFromName(const std::string& name, int dim
                                                                : PairGeometryStorage::Recomputed;
 }
 
+/// The selection of a pair loop that visits fluid neighbours only: the one
+/// a stored geometry's wall and dummy rows can serve (PairGeometry::compute).
+struct FluidNeighbours {
+  ConstFieldView kind;
+  bool operator()(int j) const { return kind(j) == static_cast<double>(ParticleKind::Fluid); }
+};
+
 template <int Dim>
 class PairGeometry {
  public:
@@ -47,8 +55,12 @@ class PairGeometry {
   };
 
   /// Every owned row's pairs inside the support of `kernel`, from the list's
-  /// candidates at positions x (owned and ghosts).
-  void compute(const NeighborList<Dim>& list, ConstFieldView x, const Kernel<Dim>& kernel);
+  /// candidates at positions x (owned and ghosts). Given the kind field, a
+  /// wall or dummy row keeps its fluid neighbours only: the passes read no
+  /// other there (the boundary pressure), and a boundary row's wall and
+  /// dummy neighbours are most of its pairs. A loop asked for more of such a
+  /// row forms it from the list (holdsEveryNeighbour).
+  void compute(const NeighborList<Dim>& list, ConstFieldView x, const Kernel<Dim>& kernel, ConstFieldView kind = {});
   /// The positions have moved: loops given this geometry form their own again until the next compute().
   void invalidate() { current_ = false; }
   /// Frees the storage (for a rebuild's migration); invalidates.
@@ -56,7 +68,15 @@ class PairGeometry {
   bool current() const { return current_; }
   int numRows() const { return static_cast<int>(offsets_.size()) - 1; }
   std::size_t numPairs() const { return numPairs_; }
-  std::size_t bytes() const { return offsets_.capacity() * sizeof(std::size_t) + pairs_.capacity() * sizeof(Pair); }
+  std::size_t bytes() const
+  {
+    return offsets_.capacity() * sizeof(std::size_t) + pairs_.capacity() * sizeof(Pair) + fluidOnly_.capacity();
+  }
+
+  /// False for a row that holds its fluid neighbours only.
+  bool holdsEveryNeighbour(int i) const { return fluidOnly_.empty() || !fluidOnly_[i]; }
+  /// False when some row holds its fluid neighbours only.
+  bool holdsEveryRow() const { return !anyFluidOnly_; }
 
   /// f(pair) for each stored pair of row i, in the list's order.
   template <class F>
@@ -68,7 +88,9 @@ class PairGeometry {
 
  private:
   std::vector<std::size_t> offsets_{0};
-  std::vector<Pair> pairs_;  ///< the first numPairs_ hold the pairs; the rest is room for the next step
+  std::vector<Pair> pairs_;      ///< the first numPairs_ hold the pairs; the rest is room for the next step
+  std::vector<char> fluidOnly_;  ///< per row, with the kind field: 1 for a wall or dummy row
+  bool anyFluidOnly_ = false;
   std::size_t numPairs_ = 0;
   bool current_ = false;
 };

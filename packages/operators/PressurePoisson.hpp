@@ -109,10 +109,7 @@ class PressurePoisson {
 
  private:
   static constexpr double fluidKind = static_cast<double>(ParticleKind::Fluid);
-  struct IsFluid {
-    ConstFieldView kind;
-    bool operator()(int j) const { return kind(j) == fluidKind; }
-  };
+  using IsFluid = FluidNeighbours;  // a stored geometry's boundary rows serve it
   /// A_ij of eq. (12), r_ij^2 in its numerator the corrected r_ij . Lbar_ij r_ij
   /// with the Laplacian correction.
   double coefficient(int i, int j, const double* rij, double r, double F) const

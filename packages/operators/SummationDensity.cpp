@@ -57,7 +57,8 @@ void computeSummationDensity(ParticleSet<Dim>& particles, const NeighborList<Dim
   const ConstFieldView x = std::as_const(particles).field(fields::position);
   const ConstFieldView m = std::as_const(particles).field(fields::mass);
   const FieldView rho = particles.field(fields::density);
-  if (pairs && pairs->current()) {
+  // The stored rows serve the fluid rows, and every row where they hold every neighbour.
+  if (pairs && pairs->current() && (onlyFluid || pairs->holdsEveryRow())) {
     sumStoredRows<Dim>(*pairs, m, rho, onlyFluid, kernel);
     return;
   }

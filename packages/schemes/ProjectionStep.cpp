@@ -186,7 +186,8 @@ StepReport ProjectionStep<Dim>::advance(double dt)
   report.rebuilt = refreshNeighbours();
   if (settings_.pairGeometry == PairGeometryStorage::Stored) {
     Teuchos::TimeMonitor t(timer("Nami: pair geometry"));
-    pairs_.compute(domain_.neighbors(), std::as_const(particles_).field(fields::position), kernel_);
+    pairs_.compute(domain_.neighbors(), std::as_const(particles_).field(fields::position), kernel_,
+                   std::as_const(particles_).field(fields::kind));
   }
   computeDensity();
   predictVelocity(dt);

@@ -9,7 +9,9 @@
 //   values, to the bit, as one without it (every visiting form, and a
 //   selection), and so does the summation density;
 // - once invalidated, the loop forms the values again from the moved
-//   positions: a stale geometry is never read.
+//   positions: a stale geometry is never read;
+// - given the kind field, a wall row holds its fluid neighbours only, and
+//   the loops and the density still give the plain loop's visits and bits.
 #include <cmath>
 #include <limits>
 #include <tuple>
@@ -47,6 +49,12 @@ std::vector<Visit> visitsOf(const Loop& loop, int i, int form, ConstFieldView ki
       break;
     case 2:
       loop.forEachValueAmong(i, wall, record);
+      break;
+    case 4:
+      loop.forEachPairAmong(i, FluidNeighbours{kind}, record);
+      break;
+    case 5:
+      loop.forEachValueAmong(i, FluidNeighbours{kind}, record);
       break;
     default:
       loop.forEachPairWithValue(
@@ -147,6 +155,55 @@ void checkPairs(bool periodic, Teuchos::FancyOStream& out, bool& success)
   pairs.release();
   TEST_ASSERT(!pairs.current());
   TEST_EQUALITY(pairs.numPairs(), 0u);
+
+  // Every fifth particle a wall, and the kind field given: a wall row holds
+  // its fluid neighbours only. A FluidNeighbours selection reads it, every
+  // other form forms the row from the list, so each loop visits what the
+  // plain loop visits, and the density is the same, over all rows or fluid.
+  {
+    const FieldView k = particles.field(fields::kind);
+    for (int i = 0; i < particles.numOwned(); ++i)
+      if (particles.id(i) % 5 == 0) k(i) = static_cast<double>(ParticleKind::Wall);
+    sim->domain().updateGhosts({fields::kind});
+  }
+  PairGeometry<Dim> all, mixed;
+  all.compute(list, x, kernel);
+  mixed.compute(list, x, kernel, kind);
+  TEST_ASSERT(all.holdsEveryRow() && !mixed.holdsEveryRow());
+  TEST_ASSERT(mixed.numPairs() < all.numPairs());
+  const FluidNeighbours isFluid{kind};
+  int wrongRows = 0, wallRows = 0;
+  for (int i = 0; i < particles.numOwned(); ++i) {
+    const bool wallRow = !isFluid(i);
+    wallRows += wallRow;
+    std::size_t stored = 0, fluidNeighbours = 0;
+    int nonFluid = 0;
+    mixed.forEachPair(i, [&](const auto& p) {
+      ++stored;
+      nonFluid += !isFluid(p.j);
+    });
+    plain.forEachPairAmong(i, isFluid, [&](int, const double*, double, double) { ++fluidNeighbours; });
+    wrongRows += mixed.holdsEveryNeighbour(i) == wallRow || (wallRow && (nonFluid > 0 || stored != fluidNeighbours));
+  }
+  TEST_EQUALITY_CONST(globalSum(comm, wrongRows), 0);
+  TEST_ASSERT(globalSum(comm, wallRows) > 0);
+  const NeighborLoop<Dim> mixedLoop(list, x, kernel, &mixed);
+  int mixedDiffer = 0;
+  for (int i = 0; i < particles.numOwned(); ++i)
+    for (int form = 0; form < 6; ++form)
+      mixedDiffer += visitsOf<Dim>(plain, i, form, kind) != visitsOf<Dim>(mixedLoop, i, form, kind);
+  TEST_EQUALITY_CONST(globalSum(comm, mixedDiffer), 0);
+  for (const DensityRows rows : {DensityRows::All, DensityRows::Fluid}) {
+    computeSummationDensity(particles, list, kernel, rows);
+    const std::vector<double> expected(particles.field(fields::density).data,
+                                       particles.field(fields::density).data + particles.numOwned());
+    for (int i = 0; i < particles.numOwned(); ++i) particles.field(fields::density)(i) = -1.0;
+    computeSummationDensity(particles, list, kernel, rows, &mixed);
+    int wrong = 0;
+    for (int i = 0; i < particles.numOwned(); ++i)
+      wrong += (rows == DensityRows::All || isFluid(i)) && particles.field(fields::density)(i) != expected[i];
+    TEST_EQUALITY_CONST(globalSum(comm, wrong), 0);
+  }
 }
 
 TEUCHOS_UNIT_TEST(PairGeometry, OpenBlock2D)
