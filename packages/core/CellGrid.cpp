@@ -76,13 +76,39 @@ Point<Dim> CellGrid<Dim>::centerOf(const Index& c) const
   return x;
 }
 
+namespace {
+// Bit b of v (b < 32) moved to bit 2 b.
+std::uint64_t spreadBy2(std::uint64_t v)
+{
+  v &= 0xffffffffu;
+  v = (v | v << 16) & 0x0000ffff0000ffffu;
+  v = (v | v << 8) & 0x00ff00ff00ff00ffu;
+  v = (v | v << 4) & 0x0f0f0f0f0f0f0f0fu;
+  v = (v | v << 2) & 0x3333333333333333u;
+  return (v | v << 1) & 0x5555555555555555u;
+}
+
+// Bit b of v (b < 21) moved to bit 3 b.
+std::uint64_t spreadBy3(std::uint64_t v)
+{
+  v &= 0x1fffffu;
+  v = (v | v << 32) & 0x001f00000000ffffu;
+  v = (v | v << 16) & 0x001f0000ff0000ffu;
+  v = (v | v << 8) & 0x100f00f00f00f00fu;
+  v = (v | v << 4) & 0x10c30c30c30c30c3u;
+  return (v | v << 2) & 0x1249249249249249u;
+}
+}  // namespace
+
 template <int Dim>
 std::uint64_t CellGrid<Dim>::mortonKey(const Index& c) const
 {
-  constexpr int bits = 64 / Dim;
+  // Bit b of c[a] at bit b Dim + a, for the 64 / Dim low bits of each index.
   std::uint64_t key = 0;
-  for (int b = 0; b < bits; ++b)
-    for (int a = 0; a < Dim; ++a) key |= ((static_cast<std::uint64_t>(c[a]) >> b) & 1u) << (b * Dim + a);
+  for (int a = 0; a < Dim; ++a) {
+    const auto v = static_cast<std::uint64_t>(static_cast<std::uint32_t>(c[a]));
+    key |= (Dim == 2 ? spreadBy2(v) : spreadBy3(v)) << a;
+  }
   return key;
 }
 

@@ -74,9 +74,18 @@ RedistributionResult<Dim> planRedistribution(const ParticleSet<Dim>& particles, 
 
   RedistributionResult<Dim> result;
   std::vector<std::vector<Record>> outgoing(size);
-  // Most particles stay: room for them all, so that the largest list is not
-  // grown by doubling.
-  outgoing[me].reserve(static_cast<std::size_t>(particles.numOwned()) + particles.numOwned() / 16);
+  // The records this rank keeps: those it owns next, and the ghosts it
+  // holds next. Most particles stay: room for them all, so that the largest
+  // list is not grown by doubling.
+  std::vector<Record> owned, ghosts;
+  owned.reserve(static_cast<std::size_t>(particles.numOwned()) + particles.numOwned() / 16);
+  // Owned particles are stored by cell since the last rebuild, and most are
+  // still in the cell they were in: a cell's key, owner and ghost ranks are
+  // found once for the run of particles in it.
+  typename CellGrid<Dim>::Index cell{}, lastCell{};
+  bool haveCell = false;
+  std::uint64_t key = 0;
+  int owner = -1;
   std::vector<int> ghostRanks;
   for (int i = 0; i < particles.numOwned(); ++i) {
     if (!discard.empty() && std::binary_search(discard.begin(), discard.end(), particles.id(i))) {
@@ -95,46 +104,46 @@ RedistributionResult<Dim> planRedistribution(const ParticleSet<Dim>& particles, 
       result.deletedIds.push_back(particles.id(i));
       continue;
     }
-    const auto cell = grid.cellOf(p);
-    const int owner = cellOwner.ownerOf(cell);
-    const Record record{particles.id(i), grid.mortonKey(cell), owner, me};
-    outgoing[owner].push_back(record);
-    ghostRanks.clear();
-    grid.forEachNeighborCell(cell, [&](const auto& n) {
-      const int r = cellOwner.ownerOf(n);
-      if (r != owner && std::find(ghostRanks.begin(), ghostRanks.end(), r) == ghostRanks.end()) ghostRanks.push_back(r);
-    });
-    for (int r : ghostRanks) outgoing[r].push_back(record);
+    cell = grid.cellOf(p);
+    if (!haveCell || cell != lastCell) {
+      haveCell = true;
+      lastCell = cell;
+      key = grid.mortonKey(cell);
+      owner = cellOwner.ownerOf(cell);
+      ghostRanks.clear();
+      grid.forEachNeighborCell(cell, [&](const auto& n) {
+        const int r = cellOwner.ownerOf(n);
+        if (r != owner && std::find(ghostRanks.begin(), ghostRanks.end(), r) == ghostRanks.end())
+          ghostRanks.push_back(r);
+      });
+    }
+    const Record record{particles.id(i), key, owner, me};
+    (owner == me ? owned : outgoing[owner]).push_back(record);
+    for (int r : ghostRanks) (r == me ? ghosts : outgoing[r]).push_back(record);
   }
 
-  std::vector<Record> received = std::move(outgoing[me]);
-  {
-    const std::vector<Record> remote = exchangeRecords(outgoing, me, rawMpiComm(comm));
-    received.insert(received.end(), remote.begin(), remote.end());
-  }
+  for (const Record& r : exchangeRecords(outgoing, me, rawMpiComm(comm))) (r.owner == me ? owned : ghosts).push_back(r);
   outgoing.clear();
-  auto ownedEnd = std::partition(received.begin(), received.end(), [me](const Record& r) { return r.owner == me; });
-  std::sort(received.begin(), ownedEnd, [](const Record& a, const Record& b) {
+  std::sort(owned.begin(), owned.end(), [](const Record& a, const Record& b) {
     return a.cellKey != b.cellKey ? a.cellKey < b.cellKey : a.id < b.id;
   });
-  std::sort(ownedEnd, received.end(),
+  std::sort(ghosts.begin(), ghosts.end(),
             [](const Record& a, const Record& b) { return a.owner != b.owner ? a.owner < b.owner : a.id < b.id; });
 
   Redistribution& plan = result.plan;
-  const auto numOwnedNext = static_cast<std::size_t>(ownedEnd - received.begin());
-  plan.owned.reserve(numOwnedNext);
-  plan.ownedSource.reserve(numOwnedNext);
-  plan.ghosts.reserve(received.size() - numOwnedNext);
-  plan.ghostOwner.reserve(received.size() - numOwnedNext);
-  plan.ghostSource.reserve(received.size() - numOwnedNext);
-  for (auto it = received.begin(); it != ownedEnd; ++it) {
-    plan.owned.push_back(it->id);
-    plan.ownedSource.push_back(it->source);
+  plan.owned.reserve(owned.size());
+  plan.ownedSource.reserve(owned.size());
+  plan.ghosts.reserve(ghosts.size());
+  plan.ghostOwner.reserve(ghosts.size());
+  plan.ghostSource.reserve(ghosts.size());
+  for (const Record& r : owned) {
+    plan.owned.push_back(r.id);
+    plan.ownedSource.push_back(r.source);
   }
-  for (auto it = ownedEnd; it != received.end(); ++it) {
-    plan.ghosts.push_back(it->id);
-    plan.ghostOwner.push_back(it->owner);
-    plan.ghostSource.push_back(it->source);
+  for (const Record& r : ghosts) {
+    plan.ghosts.push_back(r.id);
+    plan.ghostOwner.push_back(r.owner);
+    plan.ghostSource.push_back(r.source);
   }
   return result;
 }
