@@ -7,6 +7,7 @@
 #include <Teuchos_TimeMonitor.hpp>
 
 #include "core/FreedMemory.hpp"
+#include "core/ScratchArray.hpp"
 #include "neighbors/RedistributionPlanner.hpp"
 
 namespace nami {
@@ -93,10 +94,12 @@ void ParticleDomain<Dim>::rebuild(std::vector<GlobalId> discard)
   discard.insert(discard.end(), pending_.begin(), pending_.end());
   pending_.clear();
   std::sort(discard.begin(), discard.end());
-  // The old rows and reference positions mean nothing once particles move:
-  // freed first, they do not add to the migration's peak memory.
+  // The old rows and reference positions mean nothing once particles move,
+  // and the passes' scratch is sized by the old counts: freed first, they do
+  // not add to the migration's peak memory.
   list_.release();
   positionsAtRebuild_ = std::vector<double>();
+  releaseScratchPool();
   migrate(discard);
   if (particles_.comm()->getSize() > 1) {
     // Hysteresis: against the balance the last partition reached, so that a

@@ -13,7 +13,7 @@ double computeSmagorinskyViscosity(ParticleSet<Dim>& particles, const NeighborLo
 {
   const int n = particles.numOwned();
   const ConstFieldView kind = std::as_const(particles).field(fields::kind);
-  const std::vector<double> volume = particleVolumes(std::as_const(particles));
+  const ScratchArray volume = particleVolumes(std::as_const(particles));
   const ConstFieldView u = std::as_const(particles).field(fields::velocity);
   const FieldView nuT = particles.field(fields::eddyViscosity);
   const double fluid = static_cast<double>(ParticleKind::Fluid);

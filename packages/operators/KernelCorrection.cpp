@@ -85,7 +85,7 @@ KernelCorrectionReport computeKernelCorrection(ParticleSet<Dim>& particles, cons
   if (gradient) particles.addField(fields::gradientCorrection, size);
   if (laplacian) particles.addField(fields::laplacianCorrection, size);
   const ConstFieldView kind = std::as_const(particles).field(fields::kind);
-  const std::vector<double> volume = particleVolumes(std::as_const(particles));
+  const ScratchArray volume = particleVolumes(std::as_const(particles));
   const FieldView gradientTensor = gradient ? particles.field(fields::gradientCorrection) : FieldView{};
   const FieldView laplacianTensor = laplacian ? particles.field(fields::laplacianCorrection) : FieldView{};
   const auto store = [](FieldView field, int i, const double* L) {

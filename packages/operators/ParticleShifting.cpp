@@ -43,7 +43,7 @@ ShiftReport applyFickianShift(ParticleSet<Dim>& particles, const NeighborLoop<Di
   const ConstFieldView mass = view.field(fields::mass);
   const ConstFieldView rho = view.field(fields::density);
   const ConstFieldView u = view.field(fields::velocity);
-  const std::vector<double> volume = particleVolumes(view);
+  const ScratchArray volume = particleVolumes(view);
   const bool hasPressure = particles.hasField(fields::pressure);
   const ConstFieldView p = hasPressure ? view.field(fields::pressure) : ConstFieldView();
   const double h = loop.kernel().smoothingLength();
@@ -59,9 +59,9 @@ ShiftReport applyFickianShift(ParticleSet<Dim>& particles, const NeighborLoop<Di
 
   // Per owned particle: the shift, and the velocity and pressure changes, all
   // from the fields before any particle moved; applied afterwards.
-  std::vector<double> shift(static_cast<std::size_t>(n) * Dim, 0.0);
-  std::vector<double> du(static_cast<std::size_t>(n) * Dim, 0.0);
-  std::vector<double> dp(hasPressure ? n : 0, 0.0);
+  ScratchArray shift(static_cast<std::size_t>(n) * Dim, 0.0);
+  ScratchArray du(static_cast<std::size_t>(n) * Dim, 0.0);
+  ScratchArray dp(hasPressure ? n : 0, 0.0);
   const auto speedOf = [&](int i) {
     double s2 = 0.0;
     for (int a = 0; a < Dim; ++a) s2 += u(i, a) * u(i, a);

@@ -4,18 +4,17 @@
 // per particle) so that the pair loops, which read it some 100 times per
 // particle in 3D, carry no division for it; mass and density must be valid
 // on ghosts.
-#include <vector>
-
 #include "core/ParticleSet.hpp"
+#include "core/ScratchArray.hpp"
 
 namespace nami {
 
 template <int Dim>
-std::vector<double> particleVolumes(const ParticleSet<Dim>& particles)
+ScratchArray particleVolumes(const ParticleSet<Dim>& particles)
 {
   const ConstFieldView mass = particles.field(fields::mass);
   const ConstFieldView rho = particles.field(fields::density);
-  std::vector<double> volume(static_cast<std::size_t>(particles.numLocal()));
+  ScratchArray volume(static_cast<std::size_t>(particles.numLocal()));
   for (int j = 0; j < particles.numLocal(); ++j) volume[j] = mass(j) / rho(j);
   return volume;
 }

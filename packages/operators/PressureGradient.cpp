@@ -16,7 +16,7 @@ void applyCorrectedPressureCorrection(ParticleSet<Dim>& particles, const Neighbo
   const ConstFieldView rho = std::as_const(particles).field(fields::density);
   const ConstFieldView p = std::as_const(particles).field(fields::pressure);
   const ConstFieldView tensor = std::as_const(particles).field(fields::gradientCorrection);
-  const std::vector<double> volume = particleVolumes(std::as_const(particles));
+  const ScratchArray volume = particleVolumes(std::as_const(particles));
   const FieldView u = particles.field(fields::velocity);
   const double fluid = static_cast<double>(ParticleKind::Fluid);
   for (int i = 0; i < n; ++i) {
@@ -50,7 +50,7 @@ void applyPressureCorrection(ParticleSet<Dim>& particles, const NeighborLoop<Dim
   const FieldView u = particles.field(fields::velocity);
   const double fluid = static_cast<double>(ParticleKind::Fluid);
   // P_j / rho_j^2 of every local particle, once, rather than a division per pair.
-  std::vector<double> q(static_cast<std::size_t>(particles.numLocal()));
+  ScratchArray q(static_cast<std::size_t>(particles.numLocal()));
   for (int j = 0; j < particles.numLocal(); ++j) q[j] = p(j) / (rho(j) * rho(j));
   for (int i = 0; i < n; ++i) {
     if (kind(i) != fluid) continue;

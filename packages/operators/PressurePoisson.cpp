@@ -34,7 +34,7 @@ template <int Dim>
   const ConstFieldView rho = density_;
   const ConstFieldView u = p.field(fields::velocity);
   const ConstFieldView pressure = p.field(fields::pressure);
-  const std::vector<double> volume = particleVolumes(p);
+  const ScratchArray volume = particleVolumes(p);
   const double* V = volume.data();
   loop_ = std::make_unique<NeighborLoop<Dim>>(list, x, kernel_, pairs);
   pairWeight_ = LaplacianPairWeight<Dim>(p, settings_.correctedLaplacian);

@@ -11,7 +11,7 @@ namespace {
 constexpr double fluidKind = static_cast<double>(ParticleKind::Fluid);
 
 template <int Dim>
-void addChange(FieldView u, const std::vector<double>& change, int n)
+void addChange(FieldView u, const ScratchArray& change, int n)
 {
   for (int i = 0; i < n; ++i)
     for (int a = 0; a < Dim; ++a) u(i, a) += change[i * Dim + a];
@@ -25,10 +25,10 @@ void addViscousVelocityChange(ParticleSet<Dim>& particles, const NeighborLoop<Di
   const LaplacianPairWeight<Dim> weight(std::as_const(particles), correctedLaplacian);
   const int n = particles.numOwned();
   const ConstFieldView kind = std::as_const(particles).field(fields::kind);
-  const std::vector<double> volume = particleVolumes(std::as_const(particles));
+  const ScratchArray volume = particleVolumes(std::as_const(particles));
   const double* V = volume.data();
   const FieldView u = particles.field(fields::velocity);
-  std::vector<double> change(static_cast<std::size_t>(n) * Dim, 0.0);
+  ScratchArray change(static_cast<std::size_t>(n) * Dim, 0.0);
   for (int i = 0; i < n; ++i) {
     if (kind(i) != fluidKind) continue;
     double sum[Dim] = {};
@@ -49,12 +49,12 @@ double addTurbulentViscousVelocityChange(ParticleSet<Dim>& particles, const Neig
   const LaplacianPairWeight<Dim> weight(std::as_const(particles), correctedLaplacian);
   const int n = particles.numOwned();
   const ConstFieldView kind = std::as_const(particles).field(fields::kind);
-  const std::vector<double> volume = particleVolumes(std::as_const(particles));
+  const ScratchArray volume = particleVolumes(std::as_const(particles));
   const double* V = volume.data();
   const FieldView u = particles.field(fields::velocity);
   const FieldView nuT = particles.field(fields::eddyViscosity);
-  std::vector<double> change(static_cast<std::size_t>(n) * Dim, 0.0);
-  std::vector<double> next(static_cast<std::size_t>(n), 0.0);
+  ScratchArray change(static_cast<std::size_t>(n) * Dim, 0.0);
+  ScratchArray next(static_cast<std::size_t>(n), 0.0);
   double largest = 0.0;
   for (int i = 0; i < n; ++i) {
     if (kind(i) != fluidKind) continue;

@@ -17,6 +17,7 @@
 #include "core/AgreedError.hpp"
 #include "core/KernelParameters.hpp"
 #include "core/PeakMemory.hpp"
+#include "core/ScratchArray.hpp"
 #include "input/InputValidation.hpp"
 #include "input/ValueText.hpp"
 #include "inundation/InundationMaps.hpp"
@@ -644,10 +645,11 @@ RunSummary Simulation<Dim>::summarize(const std::string& status, const std::stri
   rss[1] = rss[0] - startupPeakBytes_;
   double rssAll[3] = {0.0, 0.0, 0.0};
   Teuchos::reduceAll(comm, Teuchos::REDUCE_SUM, 3, rss, rssAll);
-  double held[3] = {static_cast<double>(particles_->bytes() + domain_->neighbors().bytes()),
-                    static_cast<double>(scheme_->bytes()), static_cast<double>(domain_->neighbors().bytes())};
-  double heldAll[3] = {0.0, 0.0, 0.0};
-  Teuchos::reduceAll(comm, Teuchos::REDUCE_SUM, 3, held, heldAll);
+  double held[4] = {static_cast<double>(particles_->bytes() + domain_->neighbors().bytes()),
+                    static_cast<double>(scheme_->bytes()), static_cast<double>(domain_->neighbors().bytes()),
+                    static_cast<double>(scratchPoolBytes())};
+  double heldAll[4] = {0.0, 0.0, 0.0, 0.0};
+  Teuchos::reduceAll(comm, Teuchos::REDUCE_SUM, 4, held, heldAll);
   const double n = static_cast<double>(particles_->numGlobal());
   const long steps = std::max<long>(totals_.steps, 1);
   const auto& timeList = input_.sublist("Time");
@@ -694,6 +696,7 @@ RunSummary Simulation<Dim>::summarize(const std::string& status, const std::stri
   s.set("held bytes per particle", heldAll[0] / n);
   s.set("solver bytes per particle", heldAll[1] / n);
   s.set("neighbour list bytes per particle", heldAll[2] / n);
+  s.set("pass scratch bytes per particle", heldAll[3] / n);
   s.set("neighbour-list rebuilds", static_cast<long>(domain_->counters().rebuilds));
   s.set("partition method", input_.sublist("Partition").get<std::string>("Method"));
   s.set("repartitions", static_cast<long>(domain_->counters().repartitions));
@@ -758,7 +761,7 @@ void Simulation<Dim>::reportSummary(const RunSummary& summary, std::ostream* log
           << " by the end of the set-up; held: fields and neighbour list " << get("held bytes per particle")
           << " (the list " << get("neighbour list bytes per particle")
           << "), scheme (pressure rows, solver, stored pair geometry) " << get("solver bytes per particle")
-          << " bytes/particle\n";
+          << ", the passes' scratch " << get("pass scratch bytes per particle") << " bytes/particle\n";
       if (comm.getSize() > 1)
         out << "  decomposition: " << input_.sublist("Partition").get<std::string>("Method") << ", "
             << domain_->counters().repartitions << " partition(s); at the end, work max/mean " << get("work imbalance")
