@@ -17,6 +17,7 @@
 #include <Teuchos_GlobalMPISession.hpp>
 
 #include "JobFailure.hpp"
+#include "core/FreedMemory.hpp"
 #include "input/DefaultsWriter.hpp"
 #include "input/InputValidation.hpp"
 #include "io/AbandonedFiles.hpp"
@@ -80,6 +81,7 @@ Arguments parse(int argc, char* argv[])
 
 int main(int argc, char* argv[])
 {
+  nami::mapLargeAllocations();
   Teuchos::GlobalMPISession mpi(&argc, &argv, nullptr);
   auto comm = Teuchos::DefaultComm<int>::getComm();
   nami::JobFailure failure;

@@ -28,6 +28,31 @@ namespace nami {
 /// Free heap bytes (glibc's fordblks) from which releaseFreedMemory trims.
 inline constexpr std::size_t kFreeHeapWorthReturning = std::size_t{32} << 20;
 
+/// Allocations from this size on are mapped on their own and unmapped when
+/// freed (glibc's M_MMAP_THRESHOLD; its default rises with the largest
+/// array freed, up to 32 MiB). The fields, maps and rows made again at each
+/// rebuild are that large at 1e5 particles a rank and more: mapped, they
+/// cannot leave the heap's holes that made the peak creep up over a long run
+/// (doc/performance.md, "A rebuild's peak memory"). Smaller runs are not
+/// affected. The passes' per-step scratch must not be allocated anew each
+/// step at this size, or each step faults it in: it comes from ScratchArray.
+inline constexpr std::size_t kMappedFrom = std::size_t{4} << 20;
+
+/// Sets glibc's mapping threshold to kMappedFrom, and its trim threshold to
+/// kFreeHeapWorthReturning: a fixed mapping threshold also fixes the trim
+/// threshold at its 128 KiB default (the dynamic rule keeps it at twice the
+/// mapping threshold), and the heap's top would then go back to the system
+/// whenever a pass frees its temporaries, to be faulted in again by the next
+/// (the 2D dam break's list build took twice as long). A no-op outside
+/// glibc. Called once, at the start of a program.
+inline void mapLargeAllocations()
+{
+#if defined(__GLIBC__)
+  mallopt(M_MMAP_THRESHOLD, static_cast<int>(kMappedFrom));
+  mallopt(M_TRIM_THRESHOLD, static_cast<int>(kFreeHeapWorthReturning));
+#endif
+}
+
 inline void releaseFreedMemory()
 {
 #if defined(__GLIBC__) && __GLIBC_PREREQ(2, 33)
