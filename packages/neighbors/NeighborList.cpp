@@ -93,6 +93,7 @@ struct SortedCells {
 struct CompactRows {
   std::uint64_t* word;  // the current row's current word, zeroed beforehand
   int c = 0;            // candidate ordinal in the row, modulo 64
+  void beginRow(std::size_t) {}
   void candidate(bool neighbour, int)
   {
     *word |= std::uint64_t{neighbour} << c;
@@ -108,14 +109,30 @@ struct CompactRows {
   }
 };
 
+// Every candidate is written and the count moves on only for a neighbour: no
+// branch on a test that goes either way about half the time in 2D. A row
+// needs room for all its candidates before its scan, so `indices` is sized
+// ahead (its entries from `size` on are scratch) and cut to `size` at the end.
 struct IndexRows {
   std::vector<std::size_t>& offsets;
   std::vector<int>& indices;
+  std::size_t size = 0;
+  int* out = nullptr;  // indices.data() + size
+  void beginRow(std::size_t candidates)
+  {
+    if (size + candidates > indices.size()) indices.resize(std::max(size + candidates, 2 * indices.size()));
+    out = indices.data() + size;
+  }
   void candidate(bool neighbour, int j)
   {
-    if (neighbour) indices.push_back(j);
+    *out = j;
+    out += neighbour;
   }
-  void endRow() { offsets.push_back(indices.size()); }
+  void endRow()
+  {
+    size = static_cast<std::size_t>(out - indices.data());
+    offsets.push_back(size);
+  }
 };
 
 // The candidate scan of every owned particle, for one kind of displacement
@@ -135,6 +152,10 @@ std::size_t searchRows(int numOwned, ConstFieldView x, const SortedCells& cells,
     double xi[Dim];
     for (int a = 0; a < Dim; ++a) xi[a] = x(i, a);
     const int ci = cells.cellOf[i];
+    std::size_t candidates = 0;
+    for (int r = 0; r < cells.numRuns; ++r)
+      candidates += cellStart[ci + cells.runs[r] + width] - cellStart[ci + cells.runs[r]];
+    rows.beginRow(candidates);
     for (int r = 0; r < cells.numRuns; ++r) {
       const int offset = cells.runs[r];
       const int first = cellStart[ci + offset], last = cellStart[ci + offset + width];
@@ -145,7 +166,7 @@ std::size_t searchRows(int numOwned, ConstFieldView x, const SortedCells& cells,
           const double d = displacement(a, xi[a] - xj[a]);
           r2 += d * d;
         }
-        const bool neighbour = r2 <= r2max && particle[k] != i;
+        const bool neighbour = (r2 <= r2max) & (particle[k] != i);  // both tested: no branch
         pairs += neighbour;
         rows.candidate(neighbour, particle[k]);
       }
@@ -259,13 +280,13 @@ void NeighborList<Dim>::build(const ParticleSet<Dim>& particles, const CellGrid<
   if (storage == NeighborStorage::Indices) {
     offsets_.assign(1, 0);
     offsets_.reserve(numOwned + 1);
-    indices_.clear();
     // After a release the rows start from nothing: sized from the last list
     // (particles move little between rebuilds), not grown by doubling.
-    indices_.reserve(pairsBeforeRelease_ + pairsBeforeRelease_ / 16);
+    indices_.assign(pairsBeforeRelease_ + pairsBeforeRelease_ / 16, 0);
     withDisplacement(box_, [&](auto displacement) {
       numPairs_ = searchRows<Dim>(numOwned, x, cells, radius * radius, displacement, IndexRows{offsets_, indices_});
     });
+    indices_.resize(numPairs_);
     // The sorted cells served the search only.
     for (auto* v : {&cellOfRow_, &cellStart_, &particle_}) std::vector<int>().swap(*v);
   } else {
