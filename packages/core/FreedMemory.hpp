@@ -18,7 +18,11 @@
 // peak, for 1-3 % of the run time); at 1e4 particles a rank the pages are
 // less than the libraries' own footprint. A no-op outside glibc.
 #include <cstddef>
+#include <cstdint>
 #include <cstdlib>  // defines __GLIBC__ on glibc
+#if defined(__linux__)
+#include <sys/mman.h>
+#endif
 #if defined(__GLIBC__)
 #include <malloc.h>
 #endif
@@ -50,6 +54,26 @@ inline void mapLargeAllocations()
 #if defined(__GLIBC__)
   mallopt(M_MMAP_THRESHOLD, static_cast<int>(kMappedFrom));
   mallopt(M_TRIM_THRESHOLD, static_cast<int>(kFreeHeapWorthReturning));
+#endif
+}
+
+/// Asks for transparent huge pages (2 MiB) over the whole 2 MiB blocks of a
+/// mapped array that nothing has written yet (madvise MADV_HUGEPAGE; a
+/// no-op for arrays smaller than kMappedFrom, or where the kernel does not
+/// offer them). An array made again at each rebuild is faulted in anew each
+/// time it is mapped; in 4 KiB pages that is one fault per 4 KiB, which on
+/// the development VM made a rebuild's migration three times as long.
+inline void adviseHugePages(const void* data, std::size_t bytes)
+{
+#if defined(__linux__) && defined(MADV_HUGEPAGE)
+  if (bytes < kMappedFrom) return;
+  constexpr std::uintptr_t huge = std::uintptr_t{2} << 20;
+  const auto first = reinterpret_cast<std::uintptr_t>(data);
+  const std::uintptr_t begin = (first + huge - 1) & ~(huge - 1), end = (first + bytes) & ~(huge - 1);
+  if (end > begin) madvise(reinterpret_cast<void*>(begin), end - begin, MADV_HUGEPAGE);
+#else
+  (void)data;
+  (void)bytes;
 #endif
 }
 

@@ -8,6 +8,8 @@
 #include <Tpetra_Map.hpp>
 #include <Tpetra_MultiVector.hpp>
 
+#include "core/FreedMemory.hpp"
+
 namespace nami {
 
 template <int Dim>
@@ -160,6 +162,8 @@ void ParticleSet<Dim>::redistribute(const Redistribution& plan)
 
   for (auto& [name, f] : fields_) {
     auto moved = Teuchos::rcp(new MultiVector(newOverlap, f->components, false));
+    adviseHugePages(moved->getLocalViewHost(Tpetra::Access::ReadWrite).data(),
+                    moved->getStride() * static_cast<std::size_t>(f->components) * sizeof(double));
     moved->doImport(*f->owned, migration, Tpetra::INSERT);
     f->local = moved;
     f->owned = moved->offsetViewNonConst(newOwned, 0);

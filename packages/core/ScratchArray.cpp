@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <utility>
 
+#include "core/FreedMemory.hpp"
+
 namespace nami {
 
 namespace {
@@ -30,6 +32,8 @@ std::vector<double> borrow(std::size_t n)
   }
   if (out.size() < n) {
     out = std::vector<double>();
+    out.reserve(n + n / 16);
+    adviseHugePages(out.data(), out.capacity() * sizeof(double));
     out.resize(n + n / 16);
   }
   return out;

@@ -5,6 +5,8 @@
 #include <climits>
 #include <cstdint>
 
+#include "core/FreedMemory.hpp"
+
 namespace nami {
 
 template <int Dim>
@@ -299,6 +301,11 @@ void NeighborList<Dim>::build(const ParticleSet<Dim>& particles, const CellGrid<
       firstWord_[i + 1] = firstWord_[i] + (candidates + 63) / 64;
     }
     // One spare word at the end, which decode() may read past the last row.
+    if (mask_.capacity() < firstWord_[numOwned] + 1) {  // after a release: fresh pages, huge where they may be
+      mask_ = std::vector<std::uint64_t>();
+      mask_.reserve(firstWord_[numOwned] + 1);
+      adviseHugePages(mask_.data(), mask_.capacity() * sizeof(std::uint64_t));
+    }
     mask_.assign(firstWord_[numOwned] + 1, 0);
     withDisplacement(box_, [&](auto displacement) {
       numPairs_ = searchRows<Dim>(numOwned, x, cells, radius * radius, displacement, CompactRows{mask_.data()});
