@@ -35,7 +35,8 @@ inline constexpr std::size_t kFreeHeapWorthReturning = std::size_t{32} << 20;
 /// Allocations from this size on are mapped on their own and unmapped when
 /// freed (glibc's M_MMAP_THRESHOLD; its default rises with the largest
 /// array freed, up to 32 MiB). The fields, maps and rows made again at each
-/// rebuild are that large at 1e5 particles a rank and more: mapped, they
+/// rebuild are that large from about 5e5 particles a rank (a field of three
+/// components from 1.8e5, the compact rows from 5e4): mapped, they
 /// cannot leave the heap's holes that made the peak creep up over a long run
 /// (doc/performance.md, "A rebuild's peak memory"). Smaller runs are not
 /// affected. The passes' per-step scratch must not be allocated anew each
@@ -62,7 +63,7 @@ inline void mapLargeAllocations()
 /// no-op for arrays smaller than kMappedFrom, or where the kernel does not
 /// offer them). An array made again at each rebuild is faulted in anew each
 /// time it is mapped; in 4 KiB pages that is one fault per 4 KiB, which on
-/// the development VM made a rebuild's migration three times as long.
+/// the development VM made a rebuild's migration nearly three times as long.
 inline void adviseHugePages(const void* data, std::size_t bytes)
 {
 #if defined(__linux__) && defined(MADV_HUGEPAGE)
