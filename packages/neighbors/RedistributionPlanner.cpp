@@ -82,7 +82,7 @@ RedistributionResult<Dim> planRedistribution(const ParticleSet<Dim>& particles, 
   // Owned particles are stored by cell since the last rebuild, and most are
   // still in the cell they were in: a cell's key, owner and ghost ranks are
   // found once for the run of particles in it.
-  typename CellGrid<Dim>::Index cell{}, lastCell{};
+  typename CellGrid<Dim>::Index lastCell{};
   bool haveCell = false;
   std::uint64_t key = 0;
   int owner = -1;
@@ -104,7 +104,7 @@ RedistributionResult<Dim> planRedistribution(const ParticleSet<Dim>& particles, 
       result.deletedIds.push_back(particles.id(i));
       continue;
     }
-    cell = grid.cellOf(p);
+    const auto cell = grid.cellOf(p);
     if (!haveCell || cell != lastCell) {
       haveCell = true;
       lastCell = cell;
