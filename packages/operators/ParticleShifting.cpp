@@ -53,9 +53,10 @@ ShiftReport applyFickianShift(ParticleSet<Dim>& particles, const NeighborLoop<Di
   const double surfaceDensity = parameters.surfaceDensity;
   const bool marked = particles.hasField(fields::freeSurface);  // the detector's marks, else the density
   const ConstFieldView mark = marked ? view.field(fields::freeSurface) : ConstFieldView();
-  const auto isSurface = [&](int j) {
-    return kind(j) == fluidKind && (marked ? mark(j) != 0.0 : rho(j) < surfaceDensity);
-  };
+  // Whether each local particle is a surface particle, once, rather than per pair.
+  std::vector<char> surface(static_cast<std::size_t>(particles.numLocal()));
+  for (int j = 0; j < particles.numLocal(); ++j)
+    surface[j] = kind(j) == fluidKind && (marked ? mark(j) != 0.0 : rho(j) < surfaceDensity);
 
   // Per owned particle: the shift, and the velocity and pressure changes, all
   // from the fields before any particle moved; applied afterwards.
@@ -76,24 +77,46 @@ ShiftReport applyFickianShift(ParticleSet<Dim>& particles, const NeighborLoop<Di
     Teuchos::reduceAll(*particles.comm(), Teuchos::REDUCE_MAX, report.speed, Teuchos::outArg(global));
     report.speed = global;
   }
+  // A row's pairs, gathered by a small visitor and then summed in the row's
+  // order: the sums below are those of one pass with everything in the visitor.
+  struct RowPair {
+    double rij[Dim];
+    double r, F;
+    int j;
+  };
+  std::vector<RowPair> row;
+  const Kernel<Dim> kernel = loop.kernel();
   for (int i = 0; i < n; ++i) {
-    if (kind(i) != fluidKind || isSurface(i)) continue;
+    if (kind(i) != fluidKind || surface[i]) continue;
     const double diffusion = parameters.coefficient * h * (fastest ? report.speed : speedOf(i)) * dt;
     if (!(diffusion > 0.0)) continue;  // at rest (or not finite): nothing to shift
 
-    double gradC[Dim] = {};
-    double outward[Dim] = {};  // towards the surface particles in the support
+    row.clear();
     bool nearSurface = false;
+    loop.forEachPair(i, [&](int j, const double* rij, double r, double F) {
+      RowPair& q = row.emplace_back();
+      for (int a = 0; a < Dim; ++a) q.rij[a] = rij[a];
+      q.r = r;
+      q.F = F;
+      q.j = j;
+      nearSurface |= surface[j] != 0;
+    });
+    if (nearSurface && parameters.nearSurface == NearSurfaceShift::None) continue;
+
+    double gradC[Dim] = {};
+    double outward[Dim] = {};    // towards the surface particles in the support
     double rawU[Dim][Dim] = {};  // sum_j V_j (u_j,a - u_i,a) grad_i W_ij,b
     double rawP[Dim] = {};       // sum_j V_j (p_j - p_i) grad_i W_ij
-    loop.forEachPairWithValue(i, [&](int j, const double* rij, double, double F, double W) {
+    for (const RowPair& q : row) {
+      const int j = q.j;
+      const double* rij = q.rij;
+      const double F = q.F;
+      const double W = kernel.value(q.r);
       const double vF = volume[j] * F;
       const double c = mass(j) * inverseRho0 * F * (1.0 + tensileTerm(W, inverseWdx));
       for (int a = 0; a < Dim; ++a) gradC[a] += c * rij[a];
-      if (isSurface(j)) {
-        nearSurface = true;
+      if (surface[j])
         for (int a = 0; a < Dim; ++a) outward[a] -= rij[a] * W;
-      }
       for (int a = 0; a < Dim; ++a) {
         const double d = u(j, a) - u(i, a);
         for (int b = 0; b < Dim; ++b) rawU[a][b] += vF * d * rij[b];
@@ -102,7 +125,7 @@ ShiftReport applyFickianShift(ParticleSet<Dim>& particles, const NeighborLoop<Di
         const double d = p(j) - p(i);
         for (int b = 0; b < Dim; ++b) rawP[b] += vF * d * rij[b];
       }
-    });
+    }
 
     double dr[Dim];
     for (int a = 0; a < Dim; ++a) dr[a] = -diffusion * gradC[a];

@@ -36,24 +36,31 @@
 //
 // Free surface. A fluid particle on the PPE's surface rows (rho_i < beta
 // rho0, or marked by the position-divergence detector; PressurePoisson.hpp)
-// is not shifted: its concentration gradient is the
-// missing half of its support and would push it out of the fluid. A fluid
-// particle with a surface particle in its support (near-surface) is shifted
-// only tangentially, dr_i -> (I - n n) dr_i (Lind 2012: no shift along the
-// surface normal at the surface), with the outward normal taken as the
-// direction from i to the surface particles it sees,
+// is not shifted: its concentration gradient is the missing half of its
+// support and would push it out of the fluid. A fluid particle with a surface
+// particle in its support (near-surface) is, with NearSurfaceShift::None (the
+// default), not shifted either: only particles with a full support move.
+// With Tangential it is shifted along the surface, dr_i -> (I - n n) dr_i
+// (Lind 2012: no shift along the surface normal at the surface), with the
+// outward normal taken as the direction from i to the surface particles it
+// sees,
 //   n_i ~ sum_{j surface} (x_j - x_i) W_ij,
 // rather than from grad C_i itself (whose normal part is what is removed);
-// without a usable normal a near-surface particle is not shifted. Deeper
-// inside nothing is restricted. Tested: on a lattice block with free
-// surfaces no particle farther than two supports from a corner moves, though
-// the unrestricted shift would push the second row outward; nearer a corner,
-// where the surface turns, particles move along it
+// without a usable normal a near-surface particle is not shifted. Along a
+// thin film or a shoreline, where every particle is near the surface, the
+// concentration falls towards the film's tip, and the tangential shift moves
+// the water there: on the NTHMP 4 beach the still shoreline crept 0.2 m up
+// the dry slope before the wave came and the run-up doubled
+// (verification/findings.md). Deeper inside nothing is restricted. Tested:
+// on a lattice block with free surfaces no particle farther than two supports
+// from a corner moves under Tangential, though the unrestricted shift would
+// push the second row outward; nearer a corner, where the surface turns,
+// particles move along it; under None no surface or near-surface particle of
+// a perturbed block moves, and the interior ones do
 // (unit_tests/operators/ParticleShiftingTest.cpp).
 // A disordered arrangement also has interior particles below beta rho0, which
 // the PPE takes for surface as well; they are not shifted either (on a 50 x 50
 // block perturbed by 0.2 dx: 467 particles, 2.4 times the outer row).
-// No free-surface flow of the verification suite has been run with shifting.
 // In a closed periodic box beta = 0 and no particle is a surface particle.
 //
 // Fields carried to the new positions (Lind 2012): velocity and pressure get
@@ -89,10 +96,14 @@ namespace nami {
 /// Which speed U sets D = A h U dt.
 enum class ShiftingSpeed { Fastest, Particle };
 
+/// What a near-surface particle (a surface particle in its support) gets.
+enum class NearSurfaceShift { Tangential, None };
+
 /// What an input chooses.
 struct ShiftingSettings {
-  double coefficient = 0.0;                      ///< A; 0 = no shifting
-  ShiftingSpeed speed = ShiftingSpeed::Fastest;  ///< U
+  double coefficient = 0.0;                               ///< A; 0 = no shifting
+  ShiftingSpeed speed = ShiftingSpeed::Fastest;           ///< U
+  NearSurfaceShift nearSurface = NearSurfaceShift::None;  ///< the shift of a near-surface particle
 };
 
 /// Everything one shift needs.

@@ -64,6 +64,9 @@ ProjectionSettings<Dim> projectionSettings(const SchemeSetup<Dim>& setup)
     ps.shifting.coefficient = physics.get<double>("Shifting Coefficient");
     ps.shifting.speed =
         physics.get<std::string>("Shifting Speed") == "Particle" ? ShiftingSpeed::Particle : ShiftingSpeed::Fastest;
+    ps.shifting.nearSurface = physics.get<std::string>("Shifting Near Surface") == "Tangential"
+                                  ? NearSurfaceShift::Tangential
+                                  : NearSurfaceShift::None;
   }
   const Teuchos::ParameterList& contact = setup.input.sublist("Boundaries").sublist("Wall Contact");
   ps.wallContact.distance = contact.get<double>("Distance") * setup.particleSpacing;

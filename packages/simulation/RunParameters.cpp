@@ -25,7 +25,7 @@ void declareRunParameters(Teuchos::ParameterList& valid, int dim)
           "None: particles move with the flow only; Fickian: after each step fluid particles are shifted against "
           "the concentration gradient, dr = -A h U dt grad C (Xu et al. 2009, Lind et al. 2012), at most 0.2 dx, "
           "and velocity and pressure follow by a Taylor term; free-surface particles are not shifted, near-surface "
-          "ones only along the surface (doc/theory.md)");
+          "ones as Shifting Near Surface says (doc/theory.md)");
   addNumber(physics, "Shifting Coefficient", 2.0, 0.1, 10.0,
             "A of the shift's diffusion coefficient D = A h U dt (Particle Shifting = Fickian); 1-6 in Skillen et "
             "al. (2013)");
@@ -33,6 +33,10 @@ void declareRunParameters(Teuchos::ParameterList& valid, int dim)
           "U of D = A h U dt: Fastest: the fastest fluid particle's speed of the step, one D for all (Xu et al. "
           "2009); Particle: each particle's own |u| (Skillen et al. 2013), which vanishes at stagnation points, "
           "where the Taylor-Green vortex then still blows up (doc/theory.md)");
+  addEnum(physics, "Shifting Near Surface", "None", {"None", "Tangential"},
+          "The shift of a fluid particle with a free-surface particle in its support: None: not shifted, so that "
+          "only particles with a full support move (a thin film or a shoreline does not creep); Tangential: along "
+          "the surface only (Lind et al. 2012), which moves a shoreline up a dry beach (doc/theory.md)");
 
   auto& time = addSublist(valid, "Time", "Time span and time-step rule");
   addNumber(time, "End Time", 1.0, 0.0, inf, "Simulated time at which the run stops (s)");

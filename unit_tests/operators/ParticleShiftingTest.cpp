@@ -11,6 +11,8 @@
 //    although the concentration gradient (summed here apart) would push the
 //    second row outward, and on a perturbed block the surface particles stay
 //    where they are;
+//  - with Near Surface = None, no particle with a surface particle in its
+//    support moves either, and the interior ones do;
 //  - the shifted positions, velocities and pressures are identical to the bit
 //    to the same shifts on one rank.
 #include <algorithm>
@@ -60,10 +62,12 @@ void refresh(Simulation<Dim>& sim)
 }
 
 template <int Dim>
-FickianShiftParameters parametersOf(const Simulation<Dim>& sim, double dx, bool surface)
+FickianShiftParameters parametersOf(const Simulation<Dim>& sim, double dx, bool surface,
+                                    NearSurfaceShift nearSurface = NearSurfaceShift::Tangential)
 {
   FickianShiftParameters p;
   p.coefficient = coefficient;
+  p.nearSurface = nearSurface;
   p.spacing = dx;
   p.referenceDensity = rho0;
   p.surfaceDensity = surface ? beta * rho0 : 0.0;
@@ -73,13 +77,14 @@ FickianShiftParameters parametersOf(const Simulation<Dim>& sim, double dx, bool 
 
 /// One shift with the time step of the CFL rule at speed `speed`.
 template <int Dim>
-ShiftReport shiftOnce(Simulation<Dim>& sim, double dx, bool surface, double speed)
+ShiftReport shiftOnce(Simulation<Dim>& sim, double dx, bool surface, double speed,
+                      NearSurfaceShift nearSurface = NearSurfaceShift::Tangential)
 {
   refresh(sim);
   const NeighborLoop<Dim> loop(sim.domain().neighbors(), std::as_const(sim.particles()).field(fields::position),
                                sim.kernel());
   const double dt = cfl * sim.kernel().smoothingLength() / speed;
-  return applyFickianShift(sim.particles(), loop, parametersOf(sim, dx, surface), dt);
+  return applyFickianShift(sim.particles(), loop, parametersOf(sim, dx, surface, nearSurface), dt);
 }
 
 /// Every particle's `components` values of a field, by ID, on every rank.
@@ -385,6 +390,56 @@ TEUCHOS_UNIT_TEST(ParticleShifting, FlatFreeSurfaceIsNotShifted)
   TEST_COMPARE(unrestricted, >, 1e-3 * dx);
   TEST_COMPARE(worst, <=, 1e-12 * dx);
   TEST_COMPARE(globalSum(*comm, report.tangential), >, 0);
+}
+
+// Near Surface = None on a block with free surfaces, perturbed by 0.1 dx:
+// neither a surface particle nor one with a surface particle in its support
+// (both classified here apart, from the summation density) moves, and the
+// interior particles do.
+TEUCHOS_UNIT_TEST(ParticleShifting, NearSurfaceParticlesStayWithNone)
+{
+  auto comm = Teuchos::DefaultComm<int>::getComm();
+  const double dx = 0.02;
+  auto sim = makeBlock<2>(comm, dx, false, 0.1);
+  setUniformVelocity(sim->particles(), 1.0);
+  refresh(*sim);
+  const auto& particles = std::as_const(sim->particles());
+  const ConstFieldView x = particles.field(fields::position);
+  const ConstFieldView rho = particles.field(fields::density);
+  const ConstFieldView kind = particles.field(fields::kind);
+  const auto isSurface = [&](int j) { return kind(j) == fluid && rho(j) < beta * rho0; };
+  std::vector<double> mine(static_cast<std::size_t>(particles.numGlobal()), 0.0), near(mine.size(), 0.0);
+  const NeighborLoop<2> loop(sim->domain().neighbors(), x, sim->kernel());
+  for (int i = 0; i < particles.numOwned(); ++i) {
+    bool seen = isSurface(i);
+    loop.forEachPair(i, [&](int j, const double*, double, double) { seen = seen || isSurface(j); });
+    mine[particles.id(i)] = seen ? 1.0 : 0.0;
+  }
+  Teuchos::reduceAll(*comm, Teuchos::REDUCE_SUM, static_cast<int>(mine.size()), mine.data(), near.data());
+  const auto before = byId(sim->particles(), fields::position, 2);
+  const ShiftReport report = shiftOnce(*sim, dx, true, 1.0, NearSurfaceShift::None);
+  const auto after = byId(sim->particles(), fields::position, 2);
+  double nearMoved = 0.0, interiorMoved = 0.0;
+  int nearCount = 0, interiorCount = 0;
+  for (std::size_t id = 0; id < near.size(); ++id) {
+    const double d = std::hypot(after[2 * id] - before[2 * id], after[2 * id + 1] - before[2 * id + 1]);
+    if (near[id] != 0.0) {
+      ++nearCount;
+      nearMoved = std::max(nearMoved, d);
+    } else {
+      ++interiorCount;
+      interiorMoved = std::max(interiorMoved, d);
+    }
+  }
+  out << nearCount << " surface and near-surface particles, largest shift " << nearMoved / dx << " dx; "
+      << interiorCount << " interior, largest shift " << interiorMoved / dx << " dx; "
+      << globalSum(*comm, report.shifted) << " shifted, " << globalSum(*comm, report.tangential) << " tangentially\n";
+  TEST_COMPARE(nearCount, >, 100);
+  TEST_COMPARE(interiorCount, >, 100);
+  TEST_EQUALITY_CONST(nearMoved, 0.0);
+  TEST_COMPARE(interiorMoved, >, 1e-3 * dx);
+  TEST_EQUALITY_CONST(globalSum(*comm, report.tangential), 0);
+  TEST_EQUALITY(globalSum(*comm, report.shifted), interiorCount);
 }
 
 // Ten shifts of a perturbed periodic lattice carrying a Taylor-Green field and
