@@ -24,6 +24,12 @@
       <Parameter name="Wall Top" type="double" value="0.1"/>
     </ParameterList>
   </ParameterList>
+  <ParameterList name="Physics">
+    <!-- Fickian shifting, interior particles only (doc/theory.md, section 2):
+         without it the still water is not still (verification/findings.md,
+         "Lake at rest on terrain"). -->
+    <Parameter name="Particle Shifting" type="string" value="Fickian"/>
+  </ParameterList>
   <ParameterList name="Scheme">
     <Parameter name="Name" type="string" value="EISPH"/>
   </ParameterList>

@@ -139,12 +139,16 @@ set_tests_properties(acceptance_wcsph_restart_continues PROPERTIES PROCESSORS 3 
 # The piston wave maker (a moving wall) at d/dx = 10: 1200 steps take the
 # paddle through its whole stroke; EISPH and WCSPH to the bit at 1-3 ranks and
 # across a restart (the wall's rest positions and kinematics in the checkpoint).
+# The deck shifts its particles, which WCSPH does not offer.
 set(piston --set "Scene/Particle Spacing=0.01")
+set(piston_eisph_options)
+set(piston_wcsph_options --set "Physics/Particle Shifting=None")
 foreach(scheme EISPH WCSPH)
   string(TOLOWER ${scheme} s)
   add_test(NAME acceptance_piston_${s}_rank_independence
     COMMAND ${here}/rank_independence.sh $<TARGET_FILE:nami> ${inputs}/tsunami/piston_flume_2d.xml
-            ${runs}/piston_${s}_ranks ${scheme} ${MPIEXEC_EXECUTABLE} ${NAMI_MPIEXEC_FLAGS} -- ${piston})
+            ${runs}/piston_${s}_ranks ${scheme} ${MPIEXEC_EXECUTABLE} ${NAMI_MPIEXEC_FLAGS} -- ${piston}
+            ${piston_${s}_options})
   set_tests_properties(acceptance_piston_${s}_rank_independence PROPERTIES PROCESSORS 3 LABELS acceptance
                        TIMEOUT 900)
 endforeach()

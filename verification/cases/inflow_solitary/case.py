@@ -23,6 +23,11 @@ Measured (2 ranks, 2026-12-16): at d/dx = 20 the crest at G1, G2, G3 is
 1.047 H with ISPH (230 s; 3.2 %) and 0.945, 0.914, 0.863 H with WCSPH
 (171 s; 3.0 %); EISPH at d/dx = 10 is 0.94, 0.87, 0.91 H (6.5 s). Only
 EISPH at d/dx = 20 meets the 5 % on the height; the speeds all do.
+
+With the deck's particle shifting (interior particles, since 2026-12-17;
+verification/findings.md, "Lake at rest on terrain") EISPH's quick run gives
+1.055, 0.960, 1.022 H (height error 4.0 % against 4.9 % unshifted on the
+same binary) and its speed within 0.15 % (2.1 %).
 """
 import math
 
@@ -41,7 +46,9 @@ GAUGES = {"G1": 5 * D, "G2": 10 * D, "G3": 15 * D}
 
 
 def runs():
-    out = [Run(scheme=s, spacing=0.005, quick=(s == "EISPH"), set={"Output/Snapshot Interval": "0"})
+    # The deck shifts its particles; WCSPH does not offer shifting.
+    out = [Run(scheme=s, spacing=0.005, quick=(s == "EISPH"),
+               set={"Output/Snapshot Interval": "0", **({"Physics/Particle Shifting": "None"} if s == "WCSPH" else {})})
            for s in ("EISPH", "ISPH", "WCSPH")]
     out += [Run(scheme="EISPH", spacing=0.01, set={"Output/Snapshot Interval": "0"})]
     return out

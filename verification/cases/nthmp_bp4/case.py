@@ -35,6 +35,13 @@ falls from R/d = 0.431 to 0.359, beside ISPH's 0.366 without the contact;
 the contact changed 38,344 of the run's 4.1e7 fluid particle-steps, at the
 run-up tongue, and removes the approach to the bed inelastically (e = 0).
 The benchmark data hold no measured run-up to say which is right.
+
+With the deck's particle shifting (interior particles only, since
+2026-12-17; verification/findings.md, "Lake at rest on terrain") the same
+EISPH run gives 9.8, 12.3, 16.8 and 7.9 % and R/d = 0.391: t/tau = 15 and 30
+are bounded, 20 and 25 stay known defects. With the tangential near-surface
+shift of Lind et al. (2012) instead the still shoreline crept 0.2 m up the
+dry beach before the wave came, and R/d was 0.792.
 """
 from pathlib import Path
 
@@ -59,7 +66,7 @@ def runs():
     for dx in (0.01, 0.005):
         for scheme in ("EISPH", "ISPH") if dx == 0.01 else ("EISPH",):
             out.append(Run(scheme=scheme, spacing=dx, quick=(dx == QUICK and scheme == "EISPH")))
-    out.append(Run(scheme="WCSPH", spacing=0.01))
+    out.append(Run(scheme="WCSPH", spacing=0.01, set={"Physics/Particle Shifting": "None"}))  # WCSPH does not shift
     return out
 
 
@@ -107,7 +114,7 @@ def metrics(run, out_dir):
 
 PRIMARY = "profile_error"
 BOUNDS = {f"profile_{T}": 0.10 for T in TIMES}
-KNOWN_DEFECTS = {f"profile_{T}": (0.10, "EISPH") for T in TIMES if T != 30}
+KNOWN_DEFECTS = {f"profile_{T}": (0.10, "EISPH") for T in (20, 25)}
 
 
 def figures(rows, fig_dir):

@@ -29,6 +29,13 @@ and 0.95, 0.92, 0.87 H (WCSPH); the speed is within 0.5 % (EISPH), 4.7 %
 at 10 d is a known defect (EISPH 5.5 %, WCSPH 7.7 %): recorded, not loosened.
 (Those runs gave the wall X'(t + dt); with the step's displacement velocity,
 the code now, EISPH's quick run is 5.8 % low.)
+
+With the deck's particle shifting (interior particles, since 2026-12-17;
+verification/findings.md, "Lake at rest on terrain") EISPH's quick run gives
+1.060, 0.954, 1.022 H at G1, G2, G3 (height error 4.6 %, within the bound by
+less than its sensitivity to summation order, about 6 % of the value) and
+its speed within 0.2 %; unshifted, on the same binary, 0.965, 0.929 and
+0.955 H (7.1 %) and 1.7 %.
 """
 import math
 
@@ -48,7 +55,9 @@ GAUGES = {"G1": STROKE / 2 + 5 * D, "G2": STROKE / 2 + 10 * D, "G3": STROKE / 2 
 
 
 def runs():
-    out = [Run(scheme=s, spacing=0.005, quick=(s == "EISPH"), set={"Output/Snapshot Interval": "0"})
+    # The deck shifts its particles; WCSPH does not offer shifting.
+    out = [Run(scheme=s, spacing=0.005, quick=(s == "EISPH"),
+               set={"Output/Snapshot Interval": "0", **({"Physics/Particle Shifting": "None"} if s == "WCSPH" else {})})
            for s in ("EISPH", "ISPH", "WCSPH")]
     # d/dx = 40 (0.0025) would take about 10 minutes here: not in the suite yet.
     out += [Run(scheme="EISPH", spacing=0.01, set={"Output/Snapshot Interval": "0"})]
@@ -89,9 +98,9 @@ def metrics(run, out_dir):
 
 PRIMARY = "height_error"
 BOUNDS = {"height_error": 0.05, "speed_error": 0.05}
-# EISPH's crest is 5.5 % low after 10 d at d/dx = 20 (14 % at d/dx = 10), WCSPH's 7.7 %
-# (ISPH's 1.5 %): see the docstring and verification/findings.md.
-KNOWN_DEFECTS = {"height_error": 0.05}
+# WCSPH's crest is 7.7 % low after 10 d at d/dx = 20 (it does not shift): see the docstring
+# and verification/findings.md.
+KNOWN_DEFECTS = {"height_error": (0.05, "WCSPH")}
 
 
 def figures(rows, fig_dir):
