@@ -16,7 +16,8 @@ Bounds: the issue's RMS < 1 %, max < 5 %, L2 < 2 %, no particle below the
 bed. Runs: EISPH and ISPH, 2D and 3D at dx = 0.01 m (d/dx = 15 and 8), as
 the decks are (shifted), unshifted, and with the tangential near-surface
 shift; the quick run is EISPH in 2D (about 15 s on 2 ranks). Measured in
-verification/findings.md ("Lake at rest on terrain").
+verification/findings.md ("Lake at rest on terrain", "Still water with
+particle shifting").
 """
 from pathlib import Path
 
@@ -104,3 +105,36 @@ BOUNDS = {"rms_speed": 0.01, "max_speed": 0.05, "pressure_L2": 0.02, "below_bed"
 # not loosened: the quick run fails once one of them is within its bound.
 KNOWN_DEFECTS = {"rms_speed": (0.01, "EISPH"), "max_speed": (0.05, "EISPH"), "pressure_L2": (0.02, "EISPH"),
                  "below_bed": (0.5, "EISPH")}
+
+
+def figures(rows, fig_dir):
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    from suite.readers import series
+    done = [r for r in rows if r["status"] == "completed"]
+    if not done:
+        return []
+    fig, axes = plt.subplots(1, 2, figsize=(11, 4))
+    styles = {"": "-", "unshifted": ":", "tangential": "--"}
+    colours = {"EISPH": "tab:blue", "ISPH": "tab:red"}
+    for ax, three_d in zip(axes, (False, True)):
+        for r in done:
+            tag = r["tag"] or ""
+            if tag.startswith("3d") != three_d:
+                continue
+            variant = tag[3:] if three_d else tag
+            names, d = series(r["out_dir"], "diagnostics")
+            ax.semilogy(d[:, 0], np.maximum(d[:, names.index("kinetic energy[J]")], 1e-8), styles[variant],
+                        color=colours[r["scheme"]], lw=1.0, label=f"{r['scheme']} {variant or 'shifted'}")
+        ax.set_xlabel("t (s)")
+        ax.set_ylabel("kinetic energy (J/m)" if not three_d else "kinetic energy (J)")
+        ax.set_title("3D Monai crop" if three_d else "2D beach (NTHMP 4)", fontsize=9)
+        ax.grid(alpha=0.3)
+        ax.legend(fontsize=7)
+    fig.tight_layout()
+    fig.savefig(Path(fig_dir) / "lake_at_rest_energy.png", dpi=110)
+    plt.close(fig)
+    return [("lake_at_rest_energy.png", "Lake at rest: the fluid's kinetic energy, which should stay 0, with the decks' "
+             "shifting (interior particles), unshifted and with the tangential near-surface shift. "
+             "`run_suite.py --build build --cases lake_at_rest`")]
