@@ -6,6 +6,7 @@
 
 #include <Teuchos_CommHelpers.hpp>
 
+#include "core/ScratchArray.hpp"
 #include "operators/ParticleVolume.hpp"
 
 namespace nami {
@@ -53,10 +54,10 @@ ShiftReport applyFickianShift(ParticleSet<Dim>& particles, const NeighborLoop<Di
   const double surfaceDensity = parameters.surfaceDensity;
   const bool marked = particles.hasField(fields::freeSurface);  // the detector's marks, else the density
   const ConstFieldView mark = marked ? view.field(fields::freeSurface) : ConstFieldView();
-  // Whether each local particle is a surface particle, once, rather than per pair.
-  std::vector<char> surface(static_cast<std::size_t>(particles.numLocal()));
+  // Whether each local particle is a surface particle (1) or not (0), once, rather than per pair.
+  ScratchArray surface(static_cast<std::size_t>(particles.numLocal()));
   for (int j = 0; j < particles.numLocal(); ++j)
-    surface[j] = kind(j) == fluidKind && (marked ? mark(j) != 0.0 : rho(j) < surfaceDensity);
+    surface[j] = (kind(j) == fluidKind && (marked ? mark(j) != 0.0 : rho(j) < surfaceDensity)) ? 1.0 : 0.0;
 
   // Per owned particle: the shift, and the velocity and pressure changes, all
   // from the fields before any particle moved; applied afterwards.
@@ -87,7 +88,7 @@ ShiftReport applyFickianShift(ParticleSet<Dim>& particles, const NeighborLoop<Di
   std::vector<RowPair> row;
   const Kernel<Dim> kernel = loop.kernel();
   for (int i = 0; i < n; ++i) {
-    if (kind(i) != fluidKind || surface[i]) continue;
+    if (kind(i) != fluidKind || surface[i] != 0.0) continue;
     const double diffusion = parameters.coefficient * h * (fastest ? report.speed : speedOf(i)) * dt;
     if (!(diffusion > 0.0)) continue;  // at rest (or not finite): nothing to shift
 
@@ -99,7 +100,7 @@ ShiftReport applyFickianShift(ParticleSet<Dim>& particles, const NeighborLoop<Di
       q.r = r;
       q.F = F;
       q.j = j;
-      nearSurface |= surface[j] != 0;
+      nearSurface |= surface[j] != 0.0;
     });
     if (nearSurface && parameters.nearSurface == NearSurfaceShift::None) continue;
 
@@ -115,7 +116,7 @@ ShiftReport applyFickianShift(ParticleSet<Dim>& particles, const NeighborLoop<Di
       const double vF = volume[j] * F;
       const double c = mass(j) * inverseRho0 * F * (1.0 + tensileTerm(W, inverseWdx));
       for (int a = 0; a < Dim; ++a) gradC[a] += c * rij[a];
-      if (surface[j])
+      if (surface[j] != 0.0)
         for (int a = 0; a < Dim; ++a) outward[a] -= rij[a] * W;
       for (int a = 0; a < Dim; ++a) {
         const double d = u(j, a) - u(i, a);
